@@ -1,1 +1,1 @@
-target_sources(quadsplit PRIVATE)
+target_sources(quadsplit PRIVATE predicates.cpp)

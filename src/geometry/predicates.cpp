@@ -1,0 +1,106 @@
+#include "geometry/predicates.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace quadsplit::detail {
+namespace {
+
+// Error-free transformations: a + b = s + e and a * b = p + e exactly.
+inline void two_sum(double a, double b, double& s, double& e) {
+  s = a + b;
+  const double bv = s - a;
+  const double av = s - bv;
+  e = (a - av) + (b - bv);
+}
+
+inline void two_product(double a, double b, double& p, double& e) {
+  p = a * b;
+  e = std::fma(a, b, -p);
+}
+
+// Sign of the exact sum of the terms, by distillation: repeatedly replace
+// the terms by an equivalent set whose largest magnitudes no longer overlap.
+int exact_sign_of_sum(std::array<double, 12>& t) {
+  // Grow an expansion (Shewchuk's Grow-Expansion) term by term; the expansion
+  // stays nonoverlapping and sorted by increasing magnitude, so its sign is
+  // the sign of its last nonzero component.
+  std::array<double, 12> e{};
+  int len = 0;
+  for (double x : t) {
+    double q = x;
+    int out = 0;
+    for (int i = 0; i < len; ++i) {
+      double s, err;
+      two_sum(q, e[i], s, err);
+      if (err != 0.0) e[out++] = err;
+      q = s;
+    }
+    if (q != 0.0 || out == 0) e[out++] = q;
+    len = out;
+  }
+  for (int i = len - 1; i >= 0; --i) {
+    if (e[i] > 0.0) return 1;
+    if (e[i] < 0.0) return -1;
+  }
+  return 0;
+}
+
+int orient2d_exact(const Point& a, const Point& b, const Point& c) {
+  // det = (ax-cx)(by-cy) - (ay-cy)(bx-cx)
+  //     = ax*by - ax*cy - cx*by - ay*bx + ay*cx + cy*bx   (cx*cy cancels)
+  std::array<double, 12> t{};
+  two_product(a.x, b.y, t[0], t[1]);
+  two_product(-a.x, c.y, t[2], t[3]);
+  two_product(-c.x, b.y, t[4], t[5]);
+  two_product(-a.y, b.x, t[6], t[7]);
+  two_product(a.y, c.x, t[8], t[9]);
+  two_product(c.y, b.x, t[10], t[11]);
+  return exact_sign_of_sum(t);
+}
+
+}  // namespace
+
+int orient2d(const Point& a, const Point& b, const Point& c) {
+  const double detleft = (a.x - c.x) * (b.y - c.y);
+  const double detright = (a.y - c.y) * (b.x - c.x);
+  const double det = detleft - detright;
+  // Shewchuk's ccwerrboundA = (3 + 16 eps) eps with eps = 2^-53, slightly
+  // enlarged; the differences a-c, b-c are rounded too, which the bound covers.
+  constexpr double kErrBound = 3.3306690738754716e-16 * 1.01;
+  const double detsum = std::fabs(detleft) + std::fabs(detright);
+  if (det > kErrBound * detsum) return 1;
+  if (-det > kErrBound * detsum) return -1;
+  return orient2d_exact(a, b, c);
+}
+
+bool on_segment(const Point& p, const Point& a, const Point& b) {
+  if (orient2d(a, b, p) != 0) return false;
+  return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
+         p.y <= std::max(a.y, b.y);
+}
+
+bool segments_intersect(const Point& a, const Point& b, const Point& c, const Point& d) {
+  const int o1 = orient2d(a, b, c);
+  const int o2 = orient2d(a, b, d);
+  const int o3 = orient2d(c, d, a);
+  const int o4 = orient2d(c, d, b);
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;  // proper crossing
+  return (o1 == 0 && on_segment(c, a, b)) || (o2 == 0 && on_segment(d, a, b)) ||
+         (o3 == 0 && on_segment(a, c, d)) || (o4 == 0 && on_segment(b, c, d));
+}
+
+bool angle_less(const Point& origin, const Point& u, const Point& v) {
+  // Half-plane of a direction: 0 for angles in [0, pi), 1 for [pi, 2pi).
+  const auto hp = [&](const Point& p) {
+    if (p.y > origin.y || (p.y == origin.y && p.x > origin.x)) return 0;
+    return 1;
+  };
+  const int hu = hp(u);
+  const int hv = hp(v);
+  if (hu != hv) return hu < hv;
+  return orient2d(origin, u, v) > 0;
+}
+
+}  // namespace quadsplit::detail
