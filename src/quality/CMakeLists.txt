@@ -1,1 +1,2 @@
-target_sources(quadsplit PRIVATE)
+target_sources(quadsplit PRIVATE quality.cpp)
+target_sources(quadsplit PRIVATE summary.cpp)
