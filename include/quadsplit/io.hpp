@@ -2,6 +2,7 @@
 /// \file io.hpp
 /// Reading domains and writing meshes.
 
+#include <functional>
 #include <iosfwd>
 #include <string>
 
@@ -39,6 +40,11 @@ MeshFormat format_from_path(const std::string& path);
 /// Write a mesh. Writes to a temporary name beside `path` and renames it at
 /// the end, so a failed write never leaves a partial file. Throws OutputError.
 void write_mesh(const QuadMesh& mesh, const std::string& path, MeshFormat format);
+
+/// Write any file the way write_mesh does: `write` fills a stream opened on a
+/// temporary name beside `path`, which is renamed to `path` once everything is
+/// written; on any failure the temporary is removed. Throws OutputError naming `path`.
+void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& write);
 
 /// Stream writers (no temporary file).
 void write_msh41(const QuadMesh& mesh, std::ostream& out);

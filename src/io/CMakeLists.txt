@@ -1,1 +1,5 @@
 target_sources(quadsplit PRIVATE)
+target_sources(quadsplit PRIVATE mesh_writer.cpp)
+target_sources(quadsplit PRIVATE msh_writer.cpp)
+target_sources(quadsplit PRIVATE vtu_writer.cpp)
+target_sources(quadsplit PRIVATE svg_writer.cpp)

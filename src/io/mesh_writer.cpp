@@ -1,0 +1,95 @@
+// Output format selection and atomic file writing (temporary file + rename).
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include "quadsplit/errors.hpp"
+#include "quadsplit/io.hpp"
+
+namespace quadsplit {
+namespace {
+
+std::string lowercase(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+std::string folder_of(const std::string& path) {
+  const std::string folder = std::filesystem::path(path).parent_path().string();
+  return folder.empty() ? "." : folder;
+}
+
+/// Create a new, empty file "<path>.tmp-XXXXXX" that did not exist before and return its name.
+std::string create_temporary_beside(const std::string& path) {
+  static constexpr char alphabet[] = "abcdefghijklmnopqrstuvwxyz0123456789";
+  thread_local std::mt19937 random{std::random_device{}()};
+  std::uniform_int_distribution<std::size_t> pick(0, sizeof alphabet - 2);
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    std::string name = path + ".tmp-";
+    for (int i = 0; i < 6; ++i) name += alphabet[pick(random)];
+    const int fd = ::open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd >= 0) {
+      ::close(fd);
+      return name;
+    }
+    if (errno == EEXIST) continue;
+    if (errno == ENOENT) throw OutputError("cannot write: folder '" + folder_of(path) + "' does not exist", path);
+    throw OutputError(std::string("cannot create a file in folder '") + folder_of(path) + "': " + std::strerror(errno),
+                      path);
+  }
+  throw OutputError("cannot create a temporary file beside it", path);
+}
+
+}  // namespace
+
+MeshFormat format_from_path(const std::string& path) {
+  const std::string extension = std::filesystem::path(path).extension().string();
+  const std::string lower = lowercase(extension);
+  if (lower == ".msh") return MeshFormat::Msh41;
+  if (lower == ".vtu") return MeshFormat::Vtu;
+  if (lower == ".svg") return MeshFormat::Svg;
+  throw InputError("unknown output extension '" + extension + "' of '" + path + "': use .msh, .vtu or .svg", "");
+}
+
+void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& write) {
+  const std::string temporary = create_temporary_beside(path);
+  try {
+    std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
+    if (!file) throw OutputError("cannot open temporary file '" + temporary + "'", path);
+    try {
+      write(file);
+    } catch (const OutputError& e) {
+      throw OutputError(e.message(), path);
+    }
+    file.close();
+    if (!file) throw OutputError("writing failed", path);
+    if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+      throw OutputError("cannot rename '" + temporary + "' to it: " + std::strerror(errno), path);
+    }
+  } catch (...) {
+    std::remove(temporary.c_str());
+    throw;
+  }
+}
+
+void write_mesh(const QuadMesh& mesh, const std::string& path, MeshFormat format) {
+  write_file_atomic(path, [&](std::ostream& out) {
+    switch (format) {
+      case MeshFormat::Msh41: write_msh41(mesh, out); return;
+      case MeshFormat::Vtu: write_vtu(mesh, out); return;
+      case MeshFormat::Svg: write_svg(mesh, out); return;
+    }
+    throw OutputError("unknown output format", "");
+  });
+}
+
+}  // namespace quadsplit
