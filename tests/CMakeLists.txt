@@ -10,3 +10,7 @@ function(quadsplit_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 quadsplit_test(test_quality test_quality.cpp)
+
+quadsplit_test(test_check test_check.cpp)
+add_executable(write_sample write_sample.cpp)
+target_link_libraries(write_sample PRIVATE quadsplit quadsplit_warnings)

@@ -1,1 +1,6 @@
-target_sources(quadsplit PRIVATE)
+target_sources(quadsplit PRIVATE
+  domain_area.cpp
+  edge_table.cpp
+  invariants.cpp
+  node_grid.cpp
+  problem_log.cpp)

@@ -1,0 +1,67 @@
+#include "check/edge_table.hpp"
+
+#include <algorithm>
+
+namespace quadsplit::detail::checking {
+namespace {
+
+/// A quad side a -> b as a sortable record.
+struct QuadSide {
+  std::uint64_t key;  ///< (lo << 32) | hi of the undirected edge
+  std::int32_t quad;
+  bool forward;  ///< a < b
+};
+
+std::uint64_t edge_key(std::int32_t a, std::int32_t b) {
+  const auto lo = static_cast<std::uint32_t>(std::min(a, b));
+  const auto hi = static_cast<std::uint32_t>(std::max(a, b));
+  return (std::uint64_t{lo} << 32) | hi;
+}
+
+std::vector<QuadSide> collect_sides(const QuadMesh& mesh, const std::vector<bool>& usable_quad) {
+  std::vector<QuadSide> sides;
+  sides.reserve(4 * mesh.quads.size());
+  for (std::size_t q = 0; q < mesh.quads.size(); ++q) {
+    if (!usable_quad[q]) continue;
+    const auto& quad = mesh.quads[q];
+    for (std::size_t k = 0; k < 4; ++k) {
+      const std::int32_t a = quad[k];
+      const std::int32_t b = quad[(k + 1) % 4];
+      sides.push_back(QuadSide{edge_key(a, b), static_cast<std::int32_t>(q), a < b});
+    }
+  }
+  return sides;
+}
+
+}  // namespace
+
+EdgeTable::EdgeTable(const QuadMesh& mesh, const std::vector<bool>& usable_quad) {
+  std::vector<QuadSide> sides = collect_sides(mesh, usable_quad);
+  std::sort(sides.begin(), sides.end(), [](const QuadSide& s, const QuadSide& t) {
+    return s.key != t.key ? s.key < t.key : s.quad < t.quad;
+  });
+  for (std::size_t i = 0; i < sides.size();) {
+    EdgeRecord record;
+    record.lo = static_cast<std::int32_t>(sides[i].key >> 32);
+    record.hi = static_cast<std::int32_t>(sides[i].key & 0xffffffffu);
+    record.first_quad = sides[i].quad;
+    std::size_t j = i;
+    for (; j < sides.size() && sides[j].key == sides[i].key; ++j) {
+      ++record.uses;
+      if (sides[j].forward) ++record.forward;
+    }
+    edges_.push_back(record);
+    i = j;
+  }
+}
+
+std::optional<std::size_t> EdgeTable::find(std::int32_t a, std::int32_t b) const {
+  const std::uint64_t key = edge_key(a, b);
+  const auto it = std::lower_bound(edges_.begin(), edges_.end(), key, [](const EdgeRecord& e, std::uint64_t k) {
+    return edge_key(e.lo, e.hi) < k;
+  });
+  if (it == edges_.end() || edge_key(it->lo, it->hi) != key) return std::nullopt;
+  return static_cast<std::size_t>(it - edges_.begin());
+}
+
+}  // namespace quadsplit::detail::checking
