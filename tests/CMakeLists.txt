@@ -12,5 +12,3 @@ endfunction()
 quadsplit_test(test_quality test_quality.cpp)
 
 quadsplit_test(test_check test_check.cpp)
-add_executable(write_sample write_sample.cpp)
-target_link_libraries(write_sample PRIVATE quadsplit quadsplit_warnings)
