@@ -12,3 +12,6 @@ endfunction()
 quadsplit_test(test_quality test_quality.cpp)
 
 quadsplit_test(test_check test_check.cpp)
+add_executable(write_sample write_sample.cpp)
+target_link_libraries(write_sample PRIVATE quadsplit quadsplit_warnings)
+add_test(NAME readers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/readers/check_readers.py $<TARGET_FILE:write_sample>)

@@ -1,5 +1,7 @@
 // VTK XML UnstructuredGrid (.vtu) writer: quads (VTK_QUAD) with per-cell quality
-// and per-point boundary tags, all arrays appended as raw binary (UInt64 headers).
+// and per-point boundary tags. Arrays are inline binary: base64 of a UInt64 byte
+// count followed by the data. (Raw appended data was tried first: meshio 5.0
+// mixes up arrays when a rewritten base64 offset equals a later raw offset.)
 #include <array>
 #include <bit>
 #include <cstdint>
@@ -15,13 +17,56 @@ namespace {
 
 constexpr std::uint8_t vtk_quad = 9;
 
-/// One appended array: its XML declaration and its payload size in bytes.
-struct ArrayInfo {
-  std::string_view type;
-  std::string_view name;
-  int components;
-  std::uint64_t bytes;
+/// Streams bytes as base64 into an OutputBuffer.
+class Base64 {
+ public:
+  explicit Base64(detail::OutputBuffer& out) : out_(out) {}
+  Base64(const Base64&) = delete;
+  Base64& operator=(const Base64&) = delete;
+
+  template <typename T>
+  void raw(const T& value) {
+    const auto* bytes = reinterpret_cast<const unsigned char*>(&value);
+    for (std::size_t i = 0; i < sizeof value; ++i) {
+      group_[pending_++] = bytes[i];
+      if (pending_ == 3) emit(4);
+    }
+  }
+  /// Write the last partial group with '=' padding.
+  void finish() {
+    if (pending_ == 0) return;
+    const std::size_t chars = pending_ + 1;
+    for (std::size_t i = pending_; i < 3; ++i) group_[i] = 0;
+    emit(chars);
+    for (std::size_t i = chars; i < 4; ++i) out_ << '=';
+  }
+
+ private:
+  void emit(std::size_t chars) {
+    static constexpr char alphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    const unsigned bits = (unsigned{group_[0]} << 16) | (unsigned{group_[1]} << 8) | group_[2];
+    for (std::size_t i = 0; i < chars; ++i) out_ << alphabet[(bits >> (18 - 6 * i)) & 63u];
+    pending_ = 0;
+  }
+
+  detail::OutputBuffer& out_;
+  std::array<unsigned char, 3> group_{};
+  std::size_t pending_ = 0;
 };
+
+/// Writes one DataArray element: `fill(base64)` must write exactly `values` items of `item_bytes`.
+template <typename Fill>
+void data_array(detail::OutputBuffer& out, std::string_view type, std::string_view name, int components,
+                std::uint64_t values, std::uint64_t item_bytes, Fill fill) {
+  out << "        <DataArray type=\"" << type << "\" Name=\"" << name << '"';
+  if (components > 1) out << " NumberOfComponents=\"" << components << '"';
+  out << " format=\"binary\">\n          ";
+  Base64 base64(out);
+  base64.raw(static_cast<std::uint64_t>(values * item_bytes));
+  fill(base64);
+  base64.finish();
+  out << "\n        </DataArray>\n";
+}
 
 /// Boundary tag per node: the tag of the first boundary edge touching it, -1 if none.
 std::vector<std::int32_t> node_boundary_tags(const QuadMesh& mesh) {
@@ -34,27 +79,12 @@ std::vector<std::int32_t> node_boundary_tags(const QuadMesh& mesh) {
   return tags;
 }
 
-/// Writes the DataArray declarations, tracking each array's appended offset.
-class Declarations {
- public:
-  explicit Declarations(detail::OutputBuffer& out) : out_(out) {}
-  void declare(const ArrayInfo& a) {
-    out_ << "        <DataArray type=\"" << a.type << "\" Name=\"" << a.name << '"';
-    if (a.components > 1) out_ << " NumberOfComponents=\"" << a.components << '"';
-    out_ << " format=\"appended\" offset=\"" << offset_ << "\"/>\n";
-    offset_ += sizeof(std::uint64_t) + a.bytes;
-  }
-
- private:
-  detail::OutputBuffer& out_;
-  std::uint64_t offset_ = 0;
-};
-
-/// Appends one per-quad Float64 array computed by `measure` from the quad's corners.
+/// One per-quad Float64 array computed by `measure` from the quad's corners.
 template <typename Measure>
-void append_cell_measure(detail::OutputBuffer& out, const QuadMesh& mesh, Measure measure) {
-  out.raw(static_cast<std::uint64_t>(mesh.quads.size() * sizeof(double)));
-  for (std::size_t i = 0; i < mesh.quads.size(); ++i) out.raw(static_cast<double>(measure(quad_points(mesh, i))));
+void cell_measure(detail::OutputBuffer& out, const QuadMesh& mesh, std::string_view name, Measure measure) {
+  data_array(out, "Float64", name, 1, mesh.quads.size(), 8, [&](Base64& b) {
+    for (std::size_t i = 0; i < mesh.quads.size(); ++i) b.raw(static_cast<double>(measure(quad_points(mesh, i))));
+  });
 }
 
 }  // namespace
@@ -62,55 +92,43 @@ void append_cell_measure(detail::OutputBuffer& out, const QuadMesh& mesh, Measur
 void write_vtu(const QuadMesh& mesh, std::ostream& stream) {
   const std::uint64_t n = mesh.nodes.size();
   const std::uint64_t q = mesh.quads.size();
-  const ArrayInfo boundary_tag{"Int32", "boundary_tag", 1, n * 4};
-  const std::array<ArrayInfo, 4> cell_arrays{{{"Float64", "scaled_jacobian", 1, q * 8},
-                                              {"Float64", "min_angle", 1, q * 8},
-                                              {"Float64", "max_angle", 1, q * 8},
-                                              {"Float64", "aspect_ratio", 1, q * 8}}};
-  const ArrayInfo points{"Float64", "Points", 3, n * 24};
-  const ArrayInfo connectivity{"Int64", "connectivity", 1, q * 32};
-  const ArrayInfo offsets{"Int64", "offsets", 1, q * 8};
-  const ArrayInfo types{"UInt8", "types", 1, q};
 
   detail::OutputBuffer out(stream);
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\""
       << (std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian")
       << "\" header_type=\"UInt64\">\n  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"" << n
       << "\" NumberOfCells=\"" << q << "\">\n";
-  Declarations decl(out);
-  out << "      <PointData Scalars=\"boundary_tag\">\n";
-  decl.declare(boundary_tag);
-  out << "      </PointData>\n      <CellData Scalars=\"scaled_jacobian\">\n";
-  for (const ArrayInfo& a : cell_arrays) decl.declare(a);
-  out << "      </CellData>\n      <Points>\n";
-  decl.declare(points);
-  out << "      </Points>\n      <Cells>\n";
-  decl.declare(connectivity);
-  decl.declare(offsets);
-  decl.declare(types);
-  out << "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n  <AppendedData encoding=\"raw\">\n   _";
 
-  out.raw(boundary_tag.bytes);
-  for (std::int32_t tag : node_boundary_tags(mesh)) out.raw(tag);
-  append_cell_measure(out, mesh, [](const auto& c) { return scaled_jacobian(c); });
-  append_cell_measure(out, mesh, [](const auto& c) { return angle_range_deg(c)[0]; });
-  append_cell_measure(out, mesh, [](const auto& c) { return angle_range_deg(c)[1]; });
-  append_cell_measure(out, mesh, [](const auto& c) { return aspect_ratio(c); });
-  out.raw(points.bytes);
-  for (const Point& p : mesh.nodes) {
-    out.raw(p.x);
-    out.raw(p.y);
-    out.raw(0.0);
-  }
-  out.raw(connectivity.bytes);
-  for (const auto& quad : mesh.quads) {
-    for (std::int32_t id : quad) out.raw(static_cast<std::int64_t>(id));
-  }
-  out.raw(offsets.bytes);
-  for (std::int64_t end = 4; end <= static_cast<std::int64_t>(4 * q); end += 4) out.raw(end);
-  out.raw(types.bytes);
-  for (std::uint64_t i = 0; i < q; ++i) out.raw(vtk_quad);
-  out << "\n  </AppendedData>\n</VTKFile>\n";
+  out << "      <PointData Scalars=\"boundary_tag\">\n";
+  data_array(out, "Int32", "boundary_tag", 1, n, 4, [&](Base64& b) {
+    for (std::int32_t tag : node_boundary_tags(mesh)) b.raw(tag);
+  });
+  out << "      </PointData>\n      <CellData Scalars=\"scaled_jacobian\">\n";
+  cell_measure(out, mesh, "scaled_jacobian", [](const auto& c) { return scaled_jacobian(c); });
+  cell_measure(out, mesh, "min_angle", [](const auto& c) { return angle_range_deg(c)[0]; });
+  cell_measure(out, mesh, "max_angle", [](const auto& c) { return angle_range_deg(c)[1]; });
+  cell_measure(out, mesh, "aspect_ratio", [](const auto& c) { return aspect_ratio(c); });
+  out << "      </CellData>\n      <Points>\n";
+  data_array(out, "Float64", "Points", 3, 3 * n, 8, [&](Base64& b) {
+    for (const Point& p : mesh.nodes) {
+      b.raw(p.x);
+      b.raw(p.y);
+      b.raw(0.0);
+    }
+  });
+  out << "      </Points>\n      <Cells>\n";
+  data_array(out, "Int64", "connectivity", 1, 4 * q, 8, [&](Base64& b) {
+    for (const auto& quad : mesh.quads) {
+      for (std::int32_t id : quad) b.raw(static_cast<std::int64_t>(id));
+    }
+  });
+  data_array(out, "Int64", "offsets", 1, q, 8, [&](Base64& b) {
+    for (std::uint64_t i = 1; i <= q; ++i) b.raw(static_cast<std::int64_t>(4 * i));
+  });
+  data_array(out, "UInt8", "types", 1, q, 1, [&](Base64& b) {
+    for (std::uint64_t i = 0; i < q; ++i) b.raw(vtk_quad);
+  });
+  out << "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
   out.finish();
 }
 
