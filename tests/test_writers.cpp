@@ -1,0 +1,193 @@
+// Mesh writers: golden files for the two-quad mesh, number round-trip, the
+// SVG stroke threshold, format selection and atomic file writing.
+// Set QUADSPLIT_REGENERATE_GOLDEN=1 to rewrite tests/data/golden/*.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <charconv>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "quadsplit/errors.hpp"
+#include "quadsplit/io.hpp"
+#include "sample_meshes.hpp"
+
+namespace quadsplit {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string written(void (*writer)(const QuadMesh&, std::ostream&), const QuadMesh& mesh) {
+  std::ostringstream out;
+  writer(mesh, out);
+  return out.str();
+}
+
+/// Compares `actual` with the golden file, or rewrites it when asked to.
+void expect_golden(const std::string& actual, const std::string& name) {
+  const fs::path golden = fs::path(QUADSPLIT_TEST_DATA) / "golden" / name;
+  const char* regenerate = std::getenv("QUADSPLIT_REGENERATE_GOLDEN");
+  if (regenerate != nullptr && std::string(regenerate) == "1") {
+    std::ofstream(golden, std::ios::binary) << actual;
+    GTEST_SKIP() << "regenerated " << golden;
+  }
+  ASSERT_TRUE(fs::exists(golden)) << golden << " is missing; run with QUADSPLIT_REGENERATE_GOLDEN=1";
+  const std::string expected = read_file(golden);
+  if (actual == expected) return;
+  std::istringstream a(actual);
+  std::istringstream e(expected);
+  std::string la;
+  std::string le;
+  for (int line = 1;; ++line) {
+    const bool more_a = static_cast<bool>(std::getline(a, la));
+    const bool more_e = static_cast<bool>(std::getline(e, le));
+    if (!more_a && !more_e) break;
+    if (la != le || more_a != more_e) {
+      ADD_FAILURE() << name << " differs from " << golden << " at line " << line << ":\n  got      '" << la
+                    << "'\n  expected '" << le << "'";
+      return;
+    }
+  }
+  ADD_FAILURE() << name << " differs from " << golden;
+}
+
+TEST(writer_golden, msh41) { expect_golden(written(write_msh41, samples::two_quad_mesh()), "two_quads.msh"); }
+TEST(writer_golden, vtu) { expect_golden(written(write_vtu, samples::two_quad_mesh()), "two_quads.vtu"); }
+TEST(writer_golden, svg) { expect_golden(written(write_svg, samples::two_quad_mesh()), "two_quads.svg"); }
+
+TEST(writer_msh, coordinates_read_back_exactly) {
+  QuadMesh m = samples::two_quad_mesh();
+  m.nodes[0] = {0.1, 1.0 / 3.0};
+  m.nodes[5] = {2.0 + 1e-15, -1e-300};
+  const std::string text = written(write_msh41, m);
+  // Node coordinate lines follow the six node tag lines of the one node block.
+  std::istringstream in(text.substr(text.find("$Nodes\n")));
+  std::string line;
+  for (int skip = 0; skip < 3 + 6; ++skip) std::getline(in, line);
+  for (const Point& expected : m.nodes) {
+    std::getline(in, line);
+    Point p;
+    const char* end = line.data() + line.size();
+    auto r = std::from_chars(line.data(), end, p.x);
+    ASSERT_EQ(r.ec, std::errc{}) << line;
+    r = std::from_chars(r.ptr + 1, end, p.y);
+    ASSERT_EQ(r.ec, std::errc{}) << line;
+    EXPECT_EQ(p, expected) << line;
+  }
+}
+
+TEST(writer_any, empty_mesh_is_written_in_every_format) {
+  const QuadMesh empty;
+  EXPECT_NE(written(write_msh41, empty).find("$Nodes\n0 0 0 0\n$EndNodes"), std::string::npos);
+  EXPECT_NE(written(write_vtu, empty).find("NumberOfPoints=\"0\" NumberOfCells=\"0\""), std::string::npos);
+  EXPECT_NE(written(write_svg, empty).find("0 quads, 0 nodes"), std::string::npos);
+}
+
+TEST(writer_any, failing_stream_throws_output_error) {
+  std::ostringstream broken;
+  broken.setstate(std::ios::badbit);
+  EXPECT_THROW(write_msh41(samples::two_quad_mesh(), broken), OutputError);
+  EXPECT_THROW(write_vtu(samples::two_quad_mesh(), broken), OutputError);
+  EXPECT_THROW(write_svg(samples::two_quad_mesh(), broken), OutputError);
+}
+
+TEST(writer_svg, large_meshes_are_filled_without_quad_strokes) {
+  const std::string stroked = written(write_svg, samples::warped_grid_mesh(200, 100));  // 20000 quads
+  EXPECT_NE(stroked.find("<g stroke=\"#333333\""), std::string::npos);
+  const std::string filled = written(write_svg, samples::warped_grid_mesh(201, 100));  // 20100 quads
+  EXPECT_EQ(filled.find("<g stroke=\"#333333\""), std::string::npos);
+  EXPECT_NE(filled.find("<g stroke=\"none\">"), std::string::npos);
+  EXPECT_NE(filled.find(">20100 quads, 20402 nodes, min SJ "), std::string::npos);
+}
+
+TEST(writer_format, from_extension) {
+  EXPECT_EQ(format_from_path("out/a.msh"), MeshFormat::Msh41);
+  EXPECT_EQ(format_from_path("a.vtu"), MeshFormat::Vtu);
+  EXPECT_EQ(format_from_path("a.b/c.SVG"), MeshFormat::Svg);
+}
+
+TEST(writer_format, unknown_extension_is_an_input_error) {
+  try {
+    format_from_path("dir/mesh.txt");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "unknown output extension '.txt' of 'dir/mesh.txt': use .msh, .vtu or .svg");
+  }
+  EXPECT_THROW(format_from_path("a.msh/mesh"), InputError);
+}
+
+/// A fresh empty folder per test.
+class writer_file : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = fs::temp_directory_path() /
+              ("quadsplit-writer-" + std::to_string(::getpid()) + "-" +
+               ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(folder_);
+    fs::create_directories(folder_);
+  }
+  void TearDown() override { fs::remove_all(folder_); }
+  std::size_t entries() const { return static_cast<std::size_t>(std::distance(fs::directory_iterator(folder_), {})); }
+
+  fs::path folder_;
+};
+
+TEST_F(writer_file, write_mesh_leaves_exactly_the_file) {
+  const fs::path out = folder_ / "mesh.msh";
+  write_mesh(samples::two_quad_mesh(), out.string(), MeshFormat::Msh41);
+  EXPECT_EQ(read_file(out), written(write_msh41, samples::two_quad_mesh()));
+  EXPECT_EQ(entries(), 1u);
+}
+
+TEST_F(writer_file, missing_folder_is_an_output_error_naming_the_path) {
+  const std::string out = (folder_ / "missing" / "mesh.vtu").string();
+  try {
+    write_mesh(samples::two_quad_mesh(), out, MeshFormat::Vtu);
+    FAIL() << "no error";
+  } catch (const OutputError& e) {
+    EXPECT_EQ(e.where(), out);
+    EXPECT_NE(e.message().find("does not exist"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(entries(), 0u);
+}
+
+TEST_F(writer_file, failed_write_keeps_the_old_file_and_removes_the_temporary) {
+  const fs::path out = folder_ / "report.json";
+  std::ofstream(out) << "old";
+  EXPECT_THROW(write_file_atomic(out.string(),
+                                 [](std::ostream& s) {
+                                   s << "partial";
+                                   throw OutputError("disk full", "");
+                                 }),
+               OutputError);
+  EXPECT_EQ(read_file(out), "old");
+  EXPECT_EQ(entries(), 1u);
+}
+
+TEST_F(writer_file, other_exceptions_pass_through_and_clean_up) {
+  const fs::path out = folder_ / "mesh.svg";
+  EXPECT_THROW(write_file_atomic(out.string(), [](std::ostream&) { throw std::bad_alloc(); }), std::bad_alloc);
+  EXPECT_EQ(entries(), 0u);
+}
+
+TEST_F(writer_file, rewrite_replaces_the_file) {
+  const fs::path out = folder_ / "mesh.svg";
+  std::ofstream(out) << "old";
+  write_file_atomic(out.string(), [](std::ostream& s) { s << "new"; });
+  EXPECT_EQ(read_file(out), "new");
+  EXPECT_EQ(entries(), 1u);
+}
+
+}  // namespace
+}  // namespace quadsplit
