@@ -1,2 +1,174 @@
-// quadsplit command-line tool (placeholder until the CLI lands).
-int main() { return 0; }
+// quadsplit command-line tool:
+//   quadsplit mesh INPUT.poly -o OUT [--size H] [--smooth N] [--threads N] [--report REPORT.json]
+// Exit codes: 0 success; 2 bad input or options; 1 meshing, output or other failure.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "quadsplit/quadsplit.hpp"
+
+#ifndef QUADSPLIT_VERSION
+#define QUADSPLIT_VERSION "0.1.0"
+#endif
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Options of `quadsplit mesh`.
+struct MeshCommand {
+  std::string input;
+  std::string output;
+  double size = 0.0;
+  bool size_given = false;
+  int smooth = quadsplit::MeshOptions{}.smooth_sweeps;
+  int threads = 0;
+  std::string report;  ///< empty: no report
+};
+
+/// Seconds spent per stage (the report's "time_s").
+struct Timings {
+  double read = 0.0;
+  double mesh = 0.0;
+  double smooth = 0.0;
+  double write = 0.0;
+};
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// Shortest text that reads back as `value` ("nan", "-1", "0.5").
+std::string number_text(double value) {
+  char text[32];
+  return {text, std::to_chars(text, text + sizeof text, value).ptr};
+}
+
+/// Print "quadsplit: <kind>: <what>" on one line of stderr.
+void print_diagnostic(const char* kind, std::string what) {
+  std::replace(what.begin(), what.end(), '\n', ' ');
+  std::cerr << "quadsplit: " << kind << ": " << what << '\n';
+}
+
+/// Throws InputError unless the folder that will hold `path` exists.
+void require_folder_of(const std::string& path, const char* option) {
+  std::string folder = std::filesystem::path(path).parent_path().string();
+  if (folder.empty()) folder = ".";
+  if (!std::filesystem::is_directory(folder)) {
+    throw quadsplit::InputError(std::string("folder '") + folder + "' of " + option + " '" + path + "' does not exist",
+                                "");
+  }
+}
+
+/// Checks every option before any work is done; throws InputError.
+void validate(const MeshCommand& cmd) {
+  if (cmd.size_given && !(std::isfinite(cmd.size) && cmd.size > 0.0)) {
+    throw quadsplit::InputError("--size must be a finite number > 0, got " + number_text(cmd.size), "");
+  }
+  if (cmd.smooth < 0) throw quadsplit::InputError("--smooth must be >= 0, got " + std::to_string(cmd.smooth), "");
+  if (cmd.threads < 0) throw quadsplit::InputError("--threads must be >= 0, got " + std::to_string(cmd.threads), "");
+  quadsplit::format_from_path(cmd.output);
+  require_folder_of(cmd.output, "-o");
+  if (!cmd.report.empty()) require_folder_of(cmd.report, "--report");
+}
+
+/// The REPORT.json document; key order is part of the contract.
+nlohmann::ordered_json make_report(const quadsplit::QuadMesh& mesh, const quadsplit::QualitySummary& q,
+                                   const Timings& t) {
+  nlohmann::ordered_json report;
+  report["nodes"] = mesh.nodes.size();
+  report["quads"] = mesh.quads.size();
+  report["boundary_edges"] = mesh.boundary_edges.size();
+  report["time_s"] = {{"read", t.read}, {"mesh", t.mesh}, {"smooth", t.smooth}, {"write", t.write}};
+  report["quality"] = {{"min_scaled_jacobian", q.min_scaled_jacobian},
+                       {"mean_scaled_jacobian", q.mean_scaled_jacobian},
+                       {"min_angle_deg", q.min_angle_deg},
+                       {"max_angle_deg", q.max_angle_deg},
+                       {"irregular_vertex_fraction", q.irregular_vertex_fraction},
+                       {"p5_scaled_jacobian", q.p5_scaled_jacobian},
+                       {"fraction_angles_45_135", q.fraction_angles_45_135},
+                       {"max_aspect_ratio", q.max_aspect_ratio},
+                       {"mean_aspect_ratio", q.mean_aspect_ratio}};
+  return report;
+}
+
+/// read -> mesh -> write -> report. Throws quadsplit errors.
+void run_mesh(const MeshCommand& cmd) {
+  Timings timings;
+  std::vector<std::string> warnings;
+  auto start = Clock::now();
+  const quadsplit::Domain domain = quadsplit::read_poly(cmd.input, {cmd.size}, &warnings);
+  timings.read = seconds_since(start);
+  for (const std::string& w : warnings) print_diagnostic("warning", w);
+
+  quadsplit::MeshOptions options;
+  options.smooth_sweeps = cmd.smooth;
+  options.threads = cmd.threads;
+  const quadsplit::QuadMesh mesh = quadsplit::mesh(domain, options);
+  timings.mesh = mesh.times.mesh;
+  timings.smooth = mesh.times.smooth;
+
+  start = Clock::now();
+  quadsplit::write_mesh(mesh, cmd.output, quadsplit::format_from_path(cmd.output));
+  timings.write = seconds_since(start);
+
+  const quadsplit::QualitySummary quality = quadsplit::summarize_quality(mesh);
+  if (!cmd.report.empty()) {
+    const auto report = make_report(mesh, quality, timings);
+    quadsplit::write_file_atomic(cmd.report, [&](std::ostream& out) { out << report.dump(2) << '\n'; });
+  }
+  std::cout << std::fixed << std::setprecision(3) << mesh.quads.size() << " quads, " << mesh.nodes.size()
+            << " nodes, min SJ " << quality.min_scaled_jacobian << ", mean SJ " << quality.mean_scaled_jacobian
+            << ", " << timings.read + timings.mesh + timings.smooth + timings.write << " s -> " << cmd.output << '\n';
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Turns a 2D domain (.poly) into an all-quadrilateral mesh by recursive domain splitting.",
+               "quadsplit"};
+  app.set_version_flag("--version", "quadsplit " QUADSPLIT_VERSION);
+  app.require_subcommand(1);
+
+  MeshCommand cmd;
+  CLI::App* mesh = app.add_subcommand("mesh", "Mesh a domain and write the mesh (and a report).");
+  mesh->add_option("INPUT", cmd.input, "input domain, Triangle .poly file")->required()->check(CLI::ExistingFile);
+  mesh->add_option("-o,--output", cmd.output, "output mesh: .msh (Gmsh 4.1), .vtu (VTK) or .svg (picture)")
+      ->required();
+  CLI::Option* size = mesh->add_option("--size", cmd.size, "target boundary edge length (default: keep the segments)");
+  mesh->add_option("--smooth", cmd.smooth, "smoothing sweeps, 0 for none")->capture_default_str();
+  mesh->add_option("--threads", cmd.threads, "worker threads, 0 for every core")->capture_default_str();
+  mesh->add_option("--report", cmd.report, "write a JSON report of sizes, times and quality");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);  // --help, --version
+    print_diagnostic("error", e.what());
+    return 2;
+  }
+  cmd.size_given = size->count() > 0;
+
+  try {
+    validate(cmd);
+    run_mesh(cmd);
+    return 0;
+  } catch (const quadsplit::InputError& e) {
+    print_diagnostic("error", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    print_diagnostic("error", e.what());
+    return 1;
+  }
+}
