@@ -5,8 +5,10 @@
 namespace quadsplit::detail::poly {
 namespace {
 
+std::string plural_of(const std::string& word) { return word == "vertex" ? "vertices" : word + "s"; }
+
 std::string plural(long long n, const std::string& word) {
-  return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
+  return std::to_string(n) + " " + (n == 1 ? word : plural_of(word));
 }
 
 /// A count from a header: a non-negative integer.
@@ -31,7 +33,7 @@ void check_sequence(const PolyText& text, const TextLine& line, long long id, lo
   if (index == 0) {
     if (id != 0 && id != 1)
       text.fail(line.number, "the first " + item + " id is " + std::to_string(id) +
-                                 "; ids must start at 0 or 1: renumber the " + item + "s");
+                                 "; ids must start at 0 or 1: renumber the " + plural_of(item));
     first_id = id;
     return;
   }
@@ -39,7 +41,7 @@ void check_sequence(const PolyText& text, const TextLine& line, long long id, lo
   if (id != expected)
     text.fail(line.number, item + " id " + std::to_string(id) + " is out of sequence: expected " +
                                std::to_string(expected) + " (ids must be consecutive from " +
-                               std::to_string(first_id) + "); renumber the " + item + "s");
+                               std::to_string(first_id) + "); renumber the " + plural_of(item));
 }
 
 /// Next line of a section of `count` items announced at `header_line`; throws
@@ -99,8 +101,7 @@ std::vector<RawVertex> read_vertices(PolyText& text, const VertexHeader& header,
                            (header.markers ? "1 marker" : "0 markers") + " per vertex)";
   for (long long i = 0; i < header.count; ++i) {
     const TextLine& line = next_item(text, i, header.count, header.line, "vertex");
-    const std::string what = "vertex line";
-    text.expect_tokens(line, expected, what, layout, hint);
+    text.expect_tokens(line, expected, "vertex line", layout, hint);
     const long long id = text.integer(line, 0, "vertex id");
     check_sequence(text, line, id, i, first_id, "vertex");
     const std::string name = "vertex " + std::to_string(id);
@@ -133,7 +134,7 @@ int vertex_index(const PolyText& text, const TextLine& line, std::size_t token, 
   return static_cast<int>(index);
 }
 
-void read_segments(PolyText& text, const TextLine& header, RawPoly& poly) {
+void read_segments(PolyText& text, const TextLine header, RawPoly& poly) {
   if (header.tokens.size() > 2)
     text.fail(header.number, "the segment header has " + std::to_string(header.tokens.size()) +
                                  " values but at most 2 are expected (<#segments> <#boundary markers>): "
@@ -167,7 +168,7 @@ void read_segments(PolyText& text, const TextLine& header, RawPoly& poly) {
   }
 }
 
-void read_holes(PolyText& text, const TextLine& header, RawPoly& poly) {
+void read_holes(PolyText& text, const TextLine header, RawPoly& poly) {
   text.expect_tokens(header, 1, "hole header", "<#holes>", "");
   const long long count = read_count(text, header, 0, "number of holes");
   poly.holes.reserve(safe_reserve(count, text));
@@ -186,8 +187,11 @@ void read_holes(PolyText& text, const TextLine& header, RawPoly& poly) {
   }
 }
 
+// The section readers take their header line by value: the text's line
+// buffer is reused by every next_line().
+
 /// The optional regional attributes: checked for shape, then ignored.
-void skip_regions(PolyText& text, const TextLine& header) {
+void skip_regions(PolyText& text, const TextLine header) {
   text.expect_tokens(header, 1, "regional attribute header", "<#regions>", "");
   const long long count = read_count(text, header, 0, "number of regional attributes");
   for (long long i = 0; i < count; ++i) next_item(text, i, count, header.number, "region");

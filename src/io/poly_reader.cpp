@@ -211,6 +211,11 @@ std::vector<int> regions_of(const Nesting& nesting) {
   return region;
 }
 
+/// A large count as digits while they are meaningful ("4000000000"), else "1e+30".
+std::string count_text(double count) {
+  return count < 1e15 ? std::to_string(std::llround(count)) : format_number(count);
+}
+
 std::vector<int> subdivision_counts(const RawPoly& raw, const Geometry& g, double size) {
   std::vector<int> pieces(raw.segments.size(), 1);
   if (size == 0.0) return pieces;
@@ -218,7 +223,7 @@ std::vector<int> subdivision_counts(const RawPoly& raw, const Geometry& g, doubl
   for (double len : g.lengths) estimate += len / size;
   if (!(estimate <= kMaxEstimatedNodes))
     fail_in(raw.file, "--size " + format_number(size) + " is too small: it would give about " +
-                          format_number(std::round(estimate)) + " boundary nodes; use a larger size");
+                          count_text(estimate) + " boundary nodes; use a larger size");
   for (std::size_t s = 0; s < pieces.size(); ++s)
     pieces[s] = std::max(1, static_cast<int>(std::lround(g.lengths[s] / size)));
   return pieces;
