@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <numeric>
 #include <vector>
 
 #include "io/output_buffer.hpp"
@@ -136,7 +137,9 @@ void write_legend(detail::OutputBuffer& out, double x, double y) {
 void write_svg(const QuadMesh& mesh, std::ostream& stream) {
   const View view(mesh.nodes);
   const std::vector<double> sj = scaled_jacobians(mesh);
-  const QualitySummary quality = summarize_quality(mesh);
+  // The title's figures, as in summarize_quality (0 for an empty mesh).
+  const double min_sj = sj.empty() ? 0.0 : *std::min_element(sj.begin(), sj.end());
+  const double mean_sj = sj.empty() ? 0.0 : std::accumulate(sj.begin(), sj.end(), 0.0) / static_cast<double>(sj.size());
   const double width = margin + view.width + margin + legend_width;
   const double height = title_height + std::max(view.height, legend_height + 30) + margin;
 
@@ -147,8 +150,8 @@ void write_svg(const QuadMesh& mesh, std::ostream& stream) {
   out << "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
   out << "<text x=\"" << margin << "\" y=\"26\" font-family=\"sans-serif\" font-size=\"16\">"
       << mesh.quads.size() << " quads, " << mesh.nodes.size() << " nodes, min SJ "
-      << detail::Fixed{quality.min_scaled_jacobian, 3} << ", mean SJ "
-      << detail::Fixed{quality.mean_scaled_jacobian, 3} << "</text>\n";
+      << detail::Fixed{min_sj, 3} << ", mean SJ "
+      << detail::Fixed{mean_sj, 3} << "</text>\n";
   write_quads(out, mesh, view, sj);
   write_edges(out, mesh, view, mesh.leader_edges, "#1f4e9c", "1.5");
   write_edges(out, mesh, view, mesh.boundary_edges, "#000000", "2");

@@ -45,7 +45,9 @@ class Base64 {
   void emit(std::size_t chars) {
     static constexpr char alphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     const unsigned bits = (unsigned{group_[0]} << 16) | (unsigned{group_[1]} << 8) | group_[2];
-    for (std::size_t i = 0; i < chars; ++i) out_ << alphabet[(bits >> (18 - 6 * i)) & 63u];
+    const char text[4] = {alphabet[bits >> 18], alphabet[(bits >> 12) & 63u], alphabet[(bits >> 6) & 63u],
+                          alphabet[bits & 63u]};
+    out_.bytes(text, chars);
     pending_ = 0;
   }
 
