@@ -5,7 +5,7 @@
 set -euo pipefail
 build_pkgs=(g++ cmake ninja-build pkg-config libgtest-dev libgmock-dev libbenchmark-dev
             libcli11-dev nlohmann-json3-dev)
-test_pkgs=(python3 python3-numpy python3-meshio python3-gmsh python3-vtk9 librsvg2-bin)
+test_pkgs=(python3 python3-numpy python3-scipy python3-meshio python3-gmsh python3-vtk9 librsvg2-bin)
 want=("${build_pkgs[@]}")
 if [ "${1:-build}" = test ]; then want+=("${test_pkgs[@]}"); fi
 missing=()

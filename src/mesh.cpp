@@ -1,11 +1,82 @@
+// quadsplit::mesh: the pipeline from Domain to a checked QuadMesh.
+
 #include "quadsplit/mesh.hpp"
 
+#include <chrono>
+#include <cmath>
+
+#include "domain/prepare_domain.hpp"
+#include "quadsplit/check.hpp"
 #include "quadsplit/errors.hpp"
+#include "smooth/laplacian_smoothing.hpp"
+#include "split/recursive_split.hpp"
 
 namespace quadsplit {
+namespace {
 
-QuadMesh mesh(const Domain&, const MeshOptions&) {
-  throw MeshingError("not implemented yet", "");
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+void check_options(const MeshOptions& o) {
+  if (o.smooth_sweeps < 0) throw InputError("smoothing sweeps must be >= 0", "options.smooth_sweeps");
+  if (!(o.relaxation > 0.0 && o.relaxation < 2.0))
+    throw InputError("relaxation must be in (0, 2)", "options.relaxation");
+  if (o.threads < 0) throw InputError("threads must be >= 0 (0 = every core)", "options.threads");
+  const CostWeights& w = o.weights;
+  for (double c : {w.angle, w.structure, w.node_error, w.length, w.area})
+    if (!(c >= 0.0) || !std::isfinite(c)) throw InputError("cost weights must be finite and >= 0", "options.weights");
+}
+
+// The public result, with nodes no quad uses dropped.
+QuadMesh to_quad_mesh(const detail::WorkMesh& work, const detail::PreparedDomain& prep, const Domain& domain) {
+  std::vector<std::int32_t> remap(work.size(), -1);
+  QuadMesh out;
+  out.quads.reserve(work.quads.size());
+  for (const detail::Quad& q : work.quads) {
+    std::array<std::int32_t, 4> r{};
+    for (int i = 0; i < 4; ++i) {
+      if (remap[q[i]] < 0) {
+        remap[q[i]] = static_cast<std::int32_t>(out.nodes.size());
+        out.nodes.push_back(work.pts[q[i]]);
+      }
+      r[i] = remap[q[i]];
+    }
+    out.quads.push_back(r);
+  }
+  auto map_edges = [&](const std::vector<TaggedEdge>& in, std::vector<TaggedEdge>& dst) {
+    dst.reserve(in.size());
+    for (const TaggedEdge& e : in) {
+      if (remap[e.a] < 0 || remap[e.b] < 0) throw MeshingError("an input edge is not in the mesh", "");
+      dst.push_back({remap[e.a], remap[e.b], e.tag});
+    }
+  };
+  map_edges(prep.boundary_edges, out.boundary_edges);
+  map_edges(prep.leader_edges, out.leader_edges);
+  out.tag_names = domain.tag_names;
+  return out;
+}
+
+}  // namespace
+
+QuadMesh mesh(const Domain& domain, const MeshOptions& options) {
+  check_options(options);
+  const auto t0 = Clock::now();
+  detail::WorkMesh work;
+  const detail::PreparedDomain prep = detail::prepare_domain(domain, work);
+  detail::split_all(prep.loops, work, options, prep.diagonal);
+  const double mesh_s = seconds_since(t0);
+  const auto t1 = Clock::now();
+  detail::smooth_laplacian(work, options.smooth_sweeps, options.relaxation);
+  QuadMesh out = to_quad_mesh(work, prep, domain);
+  out.times.mesh = mesh_s;
+  out.times.smooth = seconds_since(t1);
+  const CheckReport report = check_mesh(out, domain);
+  if (!report.ok()) {
+    std::string what = "the mesh failed its invariant check (" + std::to_string(report.problems.size()) +
+                       " problems): " + report.problems.front();
+    throw MeshingError(what, "");
+  }
+  return out;
 }
 
 }  // namespace quadsplit

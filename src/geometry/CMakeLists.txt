@@ -1,1 +1,1 @@
-target_sources(quadsplit PRIVATE predicates.cpp)
+target_sources(quadsplit PRIVATE predicates.cpp segment_grid.cpp line_spacing.cpp)

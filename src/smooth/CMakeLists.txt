@@ -1,1 +1,1 @@
-target_sources(quadsplit PRIVATE)
+target_sources(quadsplit PRIVATE laplacian_smoothing.cpp)

@@ -1,0 +1,39 @@
+#pragma once
+// The mesh under construction, shared by the stages: flat arrays indexed by node id.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "quadsplit/domain.hpp"
+
+namespace quadsplit::detail {
+
+using NodeId = std::int32_t;
+using Quad = std::array<NodeId, 4>;
+
+/// A closed walk of node ids with the region on its left (counter-clockwise
+/// for a simple loop). A node may occur more than once (hole bridges, leaders).
+using Walk = std::vector<NodeId>;
+
+/// Nodes and quads built so far, plus what the splitting cost needs per node.
+struct WorkMesh {
+  std::vector<Point> pts;
+  std::vector<double> spacing;          ///< target edge length near the node
+  std::vector<std::uint8_t> fixed;      ///< input (boundary/leader) node: never moved
+  std::vector<std::int8_t> ideal_valence;  ///< edges a regular mesh would give it
+  std::vector<std::int32_t> valence;    ///< mesh edges at the node so far
+  std::vector<Quad> quads;
+
+  NodeId add_node(const Point& p, double h, bool is_fixed, int ideal) {
+    pts.push_back(p);
+    spacing.push_back(h);
+    fixed.push_back(is_fixed ? 1 : 0);
+    ideal_valence.push_back(static_cast<std::int8_t>(ideal));
+    valence.push_back(0);
+    return static_cast<NodeId>(pts.size() - 1);
+  }
+  std::size_t size() const { return pts.size(); }
+};
+
+}  // namespace quadsplit::detail

@@ -1,0 +1,250 @@
+// Joining the inner walks of each domain face (holes, free leaders) to its
+// outer walk by short visible bridges, so that every face is one walk.
+//
+// Candidates join a node occurrence of an inner walk to one of the nearest
+// occurrences of another walk of the same face whose wedges both contain the
+// bridge. They are taken cheapest first (Kruskal): a bridge is kept when it
+// joins two walks not yet connected and crosses nothing.
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "domain/planar_graph.hpp"
+#include "geometry/line_spacing.hpp"
+#include "geometry/predicates.hpp"
+#include "geometry/segment_grid.hpp"
+#include "geometry/wedge.hpp"
+#include "quadsplit/errors.hpp"
+
+namespace quadsplit::detail {
+namespace {
+
+struct Occurrence {
+  std::int32_t walk;  // index into the face's walk list
+  NodeId node;
+  NodeId prev, next;
+};
+
+struct Candidate {
+  double cost;
+  std::int32_t u, v;  // occurrence indices
+};
+
+int find(std::vector<int>& parent, int x) {
+  while (parent[x] != x) x = parent[x] = parent[parent[x]];
+  return x;
+}
+
+double angle_of(const Point& from, const Point& to) { return std::atan2(to.y - from.y, to.x - from.x); }
+
+// How far the direction p->q is from bisecting the wedge at occurrence o: 0..1.
+double bisect_error(const WorkMesh& work, const Occurrence& o, const Point& q) {
+  const Point& p = work.pts[o.node];
+  constexpr double two_pi = 6.283185307179586;
+  const double base = angle_of(p, work.pts[o.next]);
+  double theta = angle_of(p, work.pts[o.prev]) - base;
+  while (theta <= 0) theta += two_pi;
+  double a = angle_of(p, q) - base;
+  while (a < 0) a += two_pi;
+  return std::fabs(theta - 2 * a) / theta;
+}
+
+class BridgeBuilder {
+ public:
+  BridgeBuilder(PlanarGraph& g, WorkMesh& work) : g_(g), work_(work), edges_(g.lo, g.hi, g.edges.size()) {
+    for (std::size_t e = 0; e < g.edges.size(); ++e)
+      edges_.insert(static_cast<std::int32_t>(e), work.pts[g.edges[e].a], work.pts[g.edges[e].b]);
+    segments_.reserve(g.edges.size());
+    for (const GraphEdge& e : g.edges) segments_.push_back({e.a, e.b});
+  }
+
+  void bridge_face(const FaceWalks& fw, const std::vector<std::int32_t>& walks) {
+    occ_.clear();
+    for (std::size_t w = 0; w < walks.size(); ++w) {
+      const auto& walk = fw.walks[walks[w]];
+      const std::size_t n = walk.size();
+      for (std::size_t j = 0; j < n; ++j)
+        occ_.push_back({static_cast<std::int32_t>(w), he_origin(g_, walk[j]), he_origin(g_, walk[(j + n - 1) % n]),
+                        he_dest(g_, walk[j])});
+    }
+    parent_.resize(walks.size());
+    std::iota(parent_.begin(), parent_.end(), 0);
+    std::size_t groups = walks.size();
+    std::vector<Candidate> cands = nearest_candidates(6);
+    groups -= connect(cands);
+    if (groups > 1) {
+      cands = all_candidates_of_unjoined();
+      groups -= connect(cands);
+    }
+    if (groups > 1)
+      throw MeshingError("could not join a hole or free leader to the boundary by a visible bridge near " +
+                             describe(work_.pts[occ_.back().node]),
+                         "");
+  }
+
+  /// Adds the chosen bridges, with their nodes, to the graph.
+  void commit() {
+    for (const auto& [a, b] : bridges_) {
+      const Point pa = work_.pts[a], pb = work_.pts[b];  // copies: add_node may reallocate
+      const double len = std::hypot(pb.x - pa.x, pb.y - pa.y);
+      const double ha = work_.spacing[a], hb = work_.spacing[b];
+      const int k = std::clamp(static_cast<int>(std::lround(edges_on_line(len, ha, hb))), 1, 1 << 20);
+      NodeId prev = a;
+      for (int t = 1; t < k; ++t) {
+        const double s = node_offset(t, k, len, ha, hb) / len;
+        const double h = ha + (hb - ha) * s;
+        const NodeId v = work_.add_node({pa.x + (pb.x - pa.x) * s, pa.y + (pb.y - pa.y) * s}, h, false, 4);
+        work_.valence[v] = 2;
+        g_.edges.push_back({prev, v, 0, EdgeKind::Bridge, -1});
+        prev = v;
+      }
+      g_.edges.push_back({prev, b, 0, EdgeKind::Bridge, -1});
+      ++work_.valence[a];
+      ++work_.valence[b];
+    }
+    bridges_.clear();
+  }
+
+ private:
+  bool wedges_admit(const Occurrence& u, const Occurrence& v) const {
+    const Point& pu = work_.pts[u.node];
+    const Point& pv = work_.pts[v.node];
+    return u.node != v.node && in_wedge(work_.pts[u.prev], pu, work_.pts[u.next], pv) &&
+           in_wedge(work_.pts[v.prev], pv, work_.pts[v.next], pu);
+  }
+
+  Candidate make(std::int32_t u, std::int32_t v) const {
+    const Point& pu = work_.pts[occ_[u].node];
+    const Point& pv = work_.pts[occ_[v].node];
+    const double len = std::hypot(pv.x - pu.x, pv.y - pu.y);
+    const double skew = bisect_error(work_, occ_[u], pv) + bisect_error(work_, occ_[v], pu);
+    return {len * (1.0 + 0.25 * skew), u, v};
+  }
+
+  // For each occurrence on an inner walk, the k nearest admissible
+  // occurrences of other walks (by growing a search box).
+  std::vector<Candidate> nearest_candidates(std::size_t k) {
+    SegmentGrid points(g_.lo, g_.hi, occ_.size());
+    for (std::size_t i = 0; i < occ_.size(); ++i) {
+      const Point& p = work_.pts[occ_[i].node];
+      points.insert(static_cast<std::int32_t>(i), p, p);
+    }
+    const double diag = std::hypot(g_.hi.x - g_.lo.x, g_.hi.y - g_.lo.y);
+    std::vector<Candidate> out;
+    std::vector<std::pair<double, std::int32_t>> near;
+    for (std::size_t i = 0; i < occ_.size(); ++i) {
+      if (occ_[i].walk == 0) continue;  // the outer walk is only a target
+      const Point& p = work_.pts[occ_[i].node];
+      double r = std::max(points.cell_size(), 2.0 * work_.spacing[occ_[i].node]);
+      while (true) {
+        near.clear();
+        points.query_box({p.x - r, p.y - r}, {p.x + r, p.y + r}, [&](std::int32_t j) {
+          if (occ_[j].walk == occ_[i].walk) return;
+          const Point& q = work_.pts[occ_[j].node];
+          const double d = std::hypot(q.x - p.x, q.y - p.y);
+          if (d <= r && wedges_admit(occ_[i], occ_[j])) near.push_back({d, j});
+        });
+        if (near.size() >= k || r > 2.0 * diag) break;
+        r *= 2.0;
+      }
+      std::sort(near.begin(), near.end());
+      for (std::size_t t = 0; t < std::min(k, near.size()); ++t)
+        out.push_back(make(static_cast<std::int32_t>(i), near[t].second));
+    }
+    return out;
+  }
+
+  // Every admissible pair between a walk not yet joined to the outer walk
+  // and any other group: the slow path when the nearest were all blocked.
+  std::vector<Candidate> all_candidates_of_unjoined() {
+    std::vector<Candidate> out;
+    const int outer = find(parent_, 0);
+    for (std::size_t i = 0; i < occ_.size(); ++i) {
+      const int gi = find(parent_, occ_[i].walk);
+      if (gi == outer) continue;
+      for (std::size_t j = 0; j < occ_.size(); ++j)
+        if (find(parent_, occ_[j].walk) != gi && wedges_admit(occ_[i], occ_[j]))
+          out.push_back(make(static_cast<std::int32_t>(i), static_cast<std::int32_t>(j)));
+    }
+    return out;
+  }
+
+  std::size_t connect(std::vector<Candidate>& cands) {
+    std::sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) {
+      return a.cost < b.cost || (a.cost == b.cost && (a.u < b.u || (a.u == b.u && a.v < b.v)));
+    });
+    std::size_t joined = 0;
+    for (const Candidate& c : cands) {
+      const int gu = find(parent_, occ_[c.u].walk);
+      const int gv = find(parent_, occ_[c.v].walk);
+      if (gu == gv) continue;
+      const NodeId a = occ_[c.u].node, b = occ_[c.v].node;
+      if (!visible(a, b)) continue;
+      parent_[gu] = gv;
+      ++joined;
+      bridges_.push_back({a, b});
+      edges_.insert(static_cast<std::int32_t>(segments_.size()), work_.pts[a], work_.pts[b]);
+      segments_.push_back({a, b});
+    }
+    return joined;
+  }
+
+  bool visible(NodeId a, NodeId b) {
+    const Point& pa = work_.pts[a];
+    const Point& pb = work_.pts[b];
+    bool ok = true;
+    edges_.query(pa, pb, [&](std::int32_t s) {
+      if (!ok) return;
+      const auto [c, d] = segments_[s];
+      const bool sc = c == a || c == b, sd = d == a || d == b;
+      if (sc && sd) {
+        ok = false;  // the same segment already exists
+        return;
+      }
+      if (sc || sd) {
+        const NodeId shared = sc ? c : d, other = sc ? d : c;
+        const NodeId mine = shared == a ? b : a;
+        const Point& s0 = work_.pts[shared];
+        const Point& m = work_.pts[mine];
+        const Point& o = work_.pts[other];
+        const double dot = (m.x - s0.x) * (o.x - s0.x) + (m.y - s0.y) * (o.y - s0.y);
+        if (orient2d(s0, m, o) == 0 && dot > 0.0) ok = false;
+        return;
+      }
+      if (segments_intersect(pa, pb, work_.pts[c], work_.pts[d])) ok = false;
+    });
+    return ok;
+  }
+
+  PlanarGraph& g_;
+  WorkMesh& work_;
+  SegmentGrid edges_;
+  std::vector<std::pair<NodeId, NodeId>> segments_;
+  std::vector<std::pair<NodeId, NodeId>> bridges_;
+  std::vector<Occurrence> occ_;
+  std::vector<int> parent_;
+};
+
+}  // namespace
+
+void bridge_inner_walks(PlanarGraph& g, WorkMesh& work, const FaceWalks& fw, const FaceClasses& fc) {
+  std::vector<std::vector<std::int32_t>> inner_of(fw.walks.size());
+  bool any = false;
+  for (std::size_t w = 0; w < fw.walks.size(); ++w)
+    if (fc.inner[w] && fc.in_domain[w]) {
+      inner_of[fc.owner[w]].push_back(static_cast<std::int32_t>(w));
+      any = true;
+    }
+  if (!any) return;
+  BridgeBuilder builder(g, work);
+  for (std::size_t f = 0; f < fw.walks.size(); ++f) {
+    if (inner_of[f].empty()) continue;
+    std::vector<std::int32_t> walks{static_cast<std::int32_t>(f)};
+    walks.insert(walks.end(), inner_of[f].begin(), inner_of[f].end());
+    builder.bridge_face(fw, walks);
+  }
+  builder.commit();
+}
+
+}  // namespace quadsplit::detail

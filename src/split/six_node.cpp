@@ -1,0 +1,128 @@
+#include "split/six_node.hpp"
+
+#include "geometry/convex_quad.hpp"
+#include "quadsplit/quality.hpp"
+
+namespace quadsplit::detail {
+namespace {
+
+using Quads = std::vector<std::array<int, 4>>;
+
+Point mix(std::initializer_list<std::pair<double, Point>> terms) {
+  Point r{0, 0};
+  for (const auto& [w, p] : terms) {
+    r.x += w * p.x;
+    r.y += w * p.y;
+  }
+  return r;
+}
+
+// Scores a candidate patch: empty if a quad is not strictly convex.
+std::optional<SixNodePatch> evaluate(const std::array<Point, 6>& p, std::vector<Point> extra, Quads quads) {
+  auto at = [&](int i) -> const Point& { return i < 6 ? p[i] : extra[i - 6]; };
+  double worst = 2.0;
+  for (const auto& q : quads) {
+    if (!strictly_convex(at(q[0]), at(q[1]), at(q[2]), at(q[3]))) return std::nullopt;
+    worst = std::min(worst, scaled_jacobian({at(q[0]), at(q[1]), at(q[2]), at(q[3])}));
+  }
+  return SixNodePatch{std::move(extra), std::move(quads), worst};
+}
+
+void keep_best(std::optional<SixNodePatch>& best, std::optional<SixNodePatch> cand) {
+  if (cand && (!best || cand->min_quality > best->min_quality)) best = std::move(cand);
+}
+
+std::array<Point, 6> rotated(const std::array<Point, 6>& p, int r) {
+  std::array<Point, 6> q;
+  for (int i = 0; i < 6; ++i) q[i] = p[(i + r) % 6];
+  return q;
+}
+
+// Maps the local indices of a patch built on rotation r back to p's order.
+SixNodePatch unrotate(SixNodePatch patch, int r) {
+  for (auto& q : patch.quads)
+    for (int& i : q)
+      if (i < 6) i = (i + r) % 6;
+  return patch;
+}
+
+std::optional<SixNodePatch> one_cut(const std::array<Point, 6>& p) {
+  return evaluate(p, {}, {{0, 1, 2, 3}, {3, 4, 5, 0}});
+}
+
+std::optional<SixNodePatch> centre_node(const std::array<Point, 6>& p) {
+  std::optional<SixNodePatch> best;
+  const Point spokes = mix({{1.0 / 3, p[0]}, {1.0 / 3, p[2]}, {1.0 / 3, p[4]}});
+  Point mean{0, 0};
+  for (const Point& q : p) mean = mix({{1.0, mean}, {1.0 / 6, q}});
+  for (const Point& c : {spokes, mean, mix({{0.5, spokes}, {0.5, mean}})})
+    keep_best(best, evaluate(p, {c}, {{0, 1, 2, 6}, {2, 3, 4, 6}, {4, 5, 0, 6}}));
+  return best;
+}
+
+// Nodes 0-1-2-3 form the long side; interior nodes a (above 1) and b (above
+// 2) at their harmonic positions (a = mean of 1, 5, b; b = mean of 2, 4, a).
+std::optional<SixNodePatch> two_nodes(const std::array<Point, 6>& p) {
+  const Point a = mix({{3.0 / 8, p[1]}, {3.0 / 8, p[5]}, {1.0 / 8, p[2]}, {1.0 / 8, p[4]}});
+  const Point b = mix({{3.0 / 8, p[2]}, {3.0 / 8, p[4]}, {1.0 / 8, p[1]}, {1.0 / 8, p[5]}});
+  return evaluate(p, {a, b}, {{0, 1, 6, 5}, {1, 2, 7, 6}, {2, 3, 4, 7}, {6, 7, 4, 5}});
+}
+
+// A cut from node 5 to node 2 with two nodes on it, each half a 6-node loop
+// solved by the patterns above (the 4-1-1 case).
+std::optional<SixNodePatch> split_through(const std::array<Point, 6>& p);
+
+std::optional<SixNodePatch> best_simple(const std::array<Point, 6>& p) {
+  std::optional<SixNodePatch> best;
+  for (int r = 0; r < 6; ++r) {
+    const auto q = rotated(p, r);
+    if (r < 3)
+      if (auto c = one_cut(q)) keep_best(best, unrotate(*c, r));
+    if (r < 2)
+      if (auto c = centre_node(q)) keep_best(best, unrotate(*c, r));
+    if (auto c = two_nodes(q)) keep_best(best, unrotate(*c, r));
+  }
+  return best;
+}
+
+std::optional<SixNodePatch> split_through(const std::array<Point, 6>& p) {
+  const Point r1 = mix({{2.0 / 3, p[5]}, {1.0 / 3, p[2]}});
+  const Point r2 = mix({{1.0 / 3, p[5]}, {2.0 / 3, p[2]}});
+  // Left half: 0, 1, 2, r2, r1, 5; right half: 2, 3, 4, 5, r1, r2.
+  const std::array<int, 6> left{0, 1, 2, 7, 6, 5};
+  const std::array<int, 6> right{2, 3, 4, 5, 6, 7};
+  auto pt = [&](int i) { return i < 6 ? p[i] : (i == 6 ? r1 : r2); };
+  std::array<Point, 6> lp, rp;
+  for (int i = 0; i < 6; ++i) {
+    lp[i] = pt(left[i]);
+    rp[i] = pt(right[i]);
+  }
+  auto l = best_simple(lp);
+  auto r = best_simple(rp);
+  if (!l || !r) return std::nullopt;
+  std::vector<Point> extra{r1, r2};
+  Quads quads;
+  auto append = [&](const SixNodePatch& half, const std::array<int, 6>& map) {
+    const int base = static_cast<int>(extra.size()) + 6;
+    for (const Point& q : half.new_points) extra.push_back(q);
+    for (auto q : half.quads) {
+      for (int& i : q) i = i < 6 ? map[i] : base + (i - 6);
+      quads.push_back(q);
+    }
+  };
+  append(*l, left);
+  append(*r, right);
+  return evaluate(p, std::move(extra), std::move(quads));
+}
+
+}  // namespace
+
+std::optional<SixNodePatch> resolve_six_node_loop(const std::array<Point, 6>& p) {
+  std::optional<SixNodePatch> best = best_simple(p);
+  if (best && best->min_quality > 0.3) return best;
+  for (int r = 0; r < 6; ++r)
+    if (auto c = split_through(rotated(p, r))) keep_best(best, unrotate(*c, r));
+  return best;
+}
+
+}  // namespace quadsplit::detail

@@ -1,0 +1,32 @@
+#pragma once
+// The terms of the splitting-line cost (Bastian & Li 2003, eqs. 1-9, as read
+// in docs/algorithm.md). Each is dimensionless and roughly in [0, 1].
+
+namespace quadsplit::detail {
+
+/// alpha: area balance |A2 - A1| / (A1 + A2) of the two halves.
+double area_balance_term(double a1, double a2);
+
+/// l: split length over the domain's bounding-box diagonal.
+double length_term(double length, double diagonal);
+
+/// How much an end node's interior angle theta allows a cut: 0 below pi/2
+/// (too sharp to cut), 1 above 2pi/3, linear in between.
+double cut_allowance(double theta);
+
+/// phi: perpendicularity. theta1 = alpha1 + alpha2 and theta2 = alpha3 +
+/// alpha4 are the interior angles at the two ends, alpha_i the angles the
+/// cut makes with the boundary edges there. psi = (|a1-a2| + |a3-a4|) /
+/// (theta1 + theta2) is 0 when the cut bisects both angles;
+/// phi = (1 - z1 z2) + z1 z2 psi with z = cut_allowance(theta): 1 when an
+/// end is too sharp, psi when both are wide, continuous in between.
+double angle_term(double alpha1, double alpha2, double alpha3, double alpha4);
+
+/// Penalty for giving a node one more edge: with delta = (valence + 1) -
+/// ideal valence, 4 if delta <= 0, 36 if delta == 1, 36 delta^2 beyond.
+double structure_penalty(int valence, int ideal_valence);
+
+/// sigma: (penalty at one end + penalty at the other) / 200.
+double structure_term(int valence_a, int ideal_a, int valence_b, int ideal_b);
+
+}  // namespace quadsplit::detail

@@ -1,0 +1,229 @@
+#include "split/triangle_fallback.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/convex_quad.hpp"
+#include "geometry/predicates.hpp"
+#include "geometry/wedge.hpp"
+
+namespace quadsplit::detail {
+namespace {
+
+struct Triangle {
+  std::array<NodeId, 3> v;     // counter-clockwise
+  std::array<int, 3> side;     // side k joins v[k], v[k+1]: -1 loop edge, else diagonal id
+};
+
+class EarClipper {
+ public:
+  EarClipper(const Walk& walk, const WorkMesh& work) : work_(work), node_(walk) {
+    const int n = static_cast<int>(walk.size());
+    nxt_.resize(n);
+    prv_.resize(n);
+    side_.assign(n, -1);
+    for (int i = 0; i < n; ++i) {
+      nxt_[i] = (i + 1) % n;
+      prv_[i] = (i + n - 1) % n;
+    }
+    alive_ = n;
+  }
+
+  bool run(std::vector<Triangle>& tris, int& diagonals) {
+    int cursor = 0;
+    diagonals = 0;
+    while (alive_ > 3) {
+      const int ear = find_ear(cursor);
+      if (ear < 0) return false;
+      const int a = prv_[ear], c = nxt_[ear];
+      tris.push_back({{node_[a], node_[ear], node_[c]}, {side_[a], side_[ear], diagonals}});
+      side_[a] = diagonals++;
+      nxt_[a] = c;
+      prv_[c] = a;
+      --alive_;
+      cursor = a;
+    }
+    const int a = cursor, b = nxt_[a], c = nxt_[b];
+    if (orient2d(pt(a), pt(b), pt(c)) <= 0) return false;
+    tris.push_back({{node_[a], node_[b], node_[c]}, {side_[a], side_[b], side_[c]}});
+    return true;
+  }
+
+ private:
+  const Point& pt(int i) const { return work_.pts[node_[i]]; }
+
+  // Smallest angle of triangle (a, b, c), as a sine-like measure.
+  double shape(int a, int b, int c) const {
+    const Point& p = pt(a);
+    const Point& q = pt(b);
+    const Point& r = pt(c);
+    const double area2 = cross3(p, q, r);
+    const double ab = std::hypot(q.x - p.x, q.y - p.y);
+    const double bc = std::hypot(r.x - q.x, r.y - q.y);
+    const double ca = std::hypot(p.x - r.x, p.y - r.y);
+    const double longest = std::max({ab, bc, ca});
+    return area2 / (longest * longest);
+  }
+
+  bool is_ear(int i) const {
+    const int a = prv_[i], c = nxt_[i];
+    if (node_[a] == node_[c] || orient2d(pt(a), pt(i), pt(c)) <= 0) return false;
+    // The diagonal a-c must start into the polygon at both ends and cross nothing.
+    if (!in_wedge(pt(prv_[a]), pt(a), pt(nxt_[a]), pt(c))) return false;
+    if (!in_wedge(pt(prv_[c]), pt(c), pt(nxt_[c]), pt(a))) return false;
+    const Point& p = pt(a);
+    const Point& q = pt(c);
+    int k = c;
+    do {
+      const int l = nxt_[k];
+      if (k != a && l != a && k != c && l != c) {
+        const NodeId u = node_[k], w = node_[l];
+        const bool shares = u == node_[a] || u == node_[c] || w == node_[a] || w == node_[c];
+        if (!shares && segments_intersect(p, q, pt(k), pt(l))) return false;
+        if (shares) {
+          // Touching at a shared node is fine unless the edge runs along the diagonal.
+          const bool at_a = u == node_[a] || w == node_[a];
+          const Point& s = at_a ? p : q;
+          const Point& m = at_a ? q : p;
+          const Point& o = (u == node_[a] || u == node_[c]) ? pt(l) : pt(k);
+          const double dot = (m.x - s.x) * (o.x - s.x) + (m.y - s.y) * (o.y - s.y);
+          if (orient2d(s, m, o) == 0 && dot > 0.0) return false;
+          const NodeId other = (u == node_[a] || u == node_[c]) ? w : u;
+          if (other != node_[a] && other != node_[c] && on_segment(work_.pts[other], p, q)) return false;
+        }
+      }
+      k = l;
+    } while (k != a);
+    return true;
+  }
+
+  int find_ear(int cursor) const {
+    int best = -1;
+    double best_shape = -1.0;
+    int i = cursor;
+    const bool exhaustive = alive_ <= 64;
+    for (int step = 0; step < alive_; ++step, i = nxt_[i]) {
+      if (!is_ear(i)) continue;
+      if (!exhaustive) return i;
+      const double s = shape(prv_[i], i, nxt_[i]);
+      if (s > best_shape) {
+        best_shape = s;
+        best = i;
+      }
+    }
+    return best;
+  }
+
+  const WorkMesh& work_;
+  Walk node_;
+  std::vector<int> nxt_, prv_, side_;
+  int alive_ = 0;
+};
+
+Point lerp(const Point& a, const Point& b, double t) { return {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t}; }
+
+bool emit(WorkMesh& work, std::initializer_list<Quad> quads) {
+  for (const Quad& q : quads)
+    if (!strictly_convex(work.pts[q[0]], work.pts[q[1]], work.pts[q[2]], work.pts[q[3]])) return false;
+  for (const Quad& q : quads) work.quads.push_back(q);
+  return true;
+}
+
+NodeId add_free(WorkMesh& work, const Point& p, double h) { return work.add_node(p, h, false, 4); }
+
+// Triangle with a midpoint on every side: three quads around the centroid.
+bool centroid_split(WorkMesh& work, const std::array<NodeId, 3>& v, const std::array<NodeId, 3>& mid) {
+  const Point& a = work.pts[v[0]];
+  const Point& b = work.pts[v[1]];
+  const Point& c = work.pts[v[2]];
+  const double h = (work.spacing[v[0]] + work.spacing[v[1]] + work.spacing[v[2]]) / 3;
+  const NodeId g = add_free(work, {(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3}, h);
+  return emit(work, {Quad{v[0], mid[0], g, mid[2]}, Quad{mid[0], v[1], mid[1], g}, Quad{mid[1], v[2], mid[2], g}});
+}
+
+// Triangle a, b, c with a midpoint m on side c-a only: a collar of four
+// trapezoids around an inner quad keeps a, b, c as they are.
+bool collar_split(WorkMesh& work, NodeId a, NodeId b, NodeId c, NodeId m) {
+  const Point pa = work.pts[a], pb = work.pts[b], pc = work.pts[c], pm = work.pts[m];
+  const Point g{(pa.x + pb.x + pc.x) / 3, (pa.y + pb.y + pc.y) / 3};
+  const double h = (work.spacing[a] + work.spacing[b] + work.spacing[c]) / 6;
+  for (double t : {0.5, 0.4, 0.6, 0.3, 0.7, 0.2}) {
+    const std::size_t mark_nodes = work.size();
+    const NodeId ia = add_free(work, lerp(g, pa, t), h);
+    const NodeId ib = add_free(work, lerp(g, pb, t), h);
+    const NodeId ic = add_free(work, lerp(g, pc, t), h);
+    const NodeId im = add_free(work, lerp(g, pm, t + (1 - t) * 0.5), h);
+    if (emit(work, {Quad{a, b, ib, ia}, Quad{b, c, ic, ib}, Quad{c, m, im, ic}, Quad{m, a, ia, im},
+                    Quad{ia, ib, ic, im}}))
+      return true;
+    work.pts.resize(mark_nodes);
+    work.spacing.resize(mark_nodes);
+    work.fixed.resize(mark_nodes);
+    work.ideal_valence.resize(mark_nodes);
+    work.valence.resize(mark_nodes);
+  }
+  return false;
+}
+
+}  // namespace
+
+bool quadrangulate_by_triangles(const Walk& walk, WorkMesh& work) {
+  if (walk.size() < 4 || walk.size() % 2 != 0) return false;
+  std::vector<Triangle> tris;
+  int diagonals = 0;
+  if (!EarClipper(walk, work).run(tris, diagonals)) return false;
+
+  // Dual tree: each diagonal joins the two triangles that share it.
+  std::vector<std::array<int, 2>> owners(diagonals, {-1, -1});
+  for (int t = 0; t < static_cast<int>(tris.size()); ++t)
+    for (int d : tris[t].side)
+      if (d >= 0) owners[d][owners[d][0] < 0 ? 0 : 1] = t;
+  // Parity: x[d] = 1 gives diagonal d one edge, 0 gives it two. Every
+  // triangle needs (loop sides + sum of x over its diagonals) even. Solve
+  // leaf-first from the tree rooted at the last triangle (ear order makes
+  // every earlier triangle's diagonal to a later one its parent edge).
+  std::vector<int> x(diagonals, 0);
+  for (int t = 0; t + 1 < static_cast<int>(tris.size()); ++t) {
+    int parity = 0, parent = -1;
+    for (int d : tris[t].side) {
+      if (d < 0) {
+        parity ^= 1;
+      } else if (owners[d][0] == t) {
+        parent = d;  // created when t was clipped: leads to a later triangle
+      } else {
+        parity ^= x[d];
+      }
+    }
+    if (parent < 0) return false;
+    x[parent] = parity;
+  }
+  std::vector<NodeId> mid(diagonals, -1);
+  for (const Triangle& tr : tris)
+    for (int k = 0; k < 3; ++k) {
+      const int d = tr.side[k];
+      if (d < 0 || x[d] == 1 || mid[d] >= 0) continue;
+      const NodeId p = tr.v[k], q = tr.v[(k + 1) % 3];
+      mid[d] = add_free(work, lerp(work.pts[p], work.pts[q], 0.5), 0.5 * (work.spacing[p] + work.spacing[q]));
+    }
+  for (const Triangle& tr : tris) {
+    int two = 0;
+    std::array<NodeId, 3> m{-1, -1, -1};
+    for (int k = 0; k < 3; ++k)
+      if (tr.side[k] >= 0 && x[tr.side[k]] == 0) {
+        m[k] = mid[tr.side[k]];
+        ++two;
+      }
+    bool ok = false;
+    if (two == 3) {
+      ok = centroid_split(work, tr.v, m);
+    } else if (two == 1) {
+      const int k = m[0] >= 0 ? 0 : (m[1] >= 0 ? 1 : 2);  // side v[k]-v[k+1] has the midpoint
+      // Rotate so the midpoint is on side c-a: a = v[k+1], b = v[k+2], c = v[k].
+      ok = collar_split(work, tr.v[(k + 1) % 3], tr.v[(k + 2) % 3], tr.v[k], m[k]);
+    }
+    if (!ok) return false;
+  }
+  return true;
+}
+
+}  // namespace quadsplit::detail
