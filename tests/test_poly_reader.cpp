@@ -476,6 +476,70 @@ TEST(PolyReaderSize, EachRegionIsMadeEven) {
   EXPECT_EQ(d.loops[1].nodes.size(), 8u);
 }
 
+/// Edge counts of the two faces of a square cut by its diagonal (0,0)-(s,s):
+/// the loop edges below the diagonal (x >= y) or above it, plus the chord's
+/// edges, which border both faces.
+std::array<std::size_t, 2> chord_face_counts(const Domain& d, Point chord_a, Point chord_b) {
+  std::array<std::size_t, 2> counts{0, 0};
+  const std::vector<Point>& nodes = d.loops.at(0).nodes;
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    const Point& p = nodes[k];
+    const Point& q = nodes[(k + 1) % nodes.size()];
+    const bool below = p.x >= p.y && q.x >= q.y;
+    ++counts[below ? 0 : 1];
+  }
+  std::size_t chord_edges = 0;
+  for (const Leader& leader : d.leaders)
+    if (has_node(leader.nodes, chord_a) && has_node(leader.nodes, chord_b)) chord_edges = leader.edge_tags.size();
+  counts[0] += chord_edges;
+  counts[1] += chord_edges;
+  return counts;
+}
+
+TEST(PolyReaderSize, ChordLeaderTakesThePieceThatMakesBothFacesEven) {
+  // Sides 1 (1 piece each) and diagonal sqrt(2) (1 piece): each triangle has
+  // 3 edges. One more piece on the diagonal makes both 4.
+  PolySpec spec;
+  add_polygon(spec, square(0, 0, 1));
+  add_segment(spec, {0, 0}, {1, 1});
+  const Domain d = read(poly_text(spec), PolyReadOptions{1.0});
+  ASSERT_EQ(d.loops.size(), 1u);
+  ASSERT_EQ(d.leaders.size(), 1u);
+  EXPECT_EQ(d.loops[0].nodes.size(), 4u);
+  EXPECT_EQ(d.leaders[0].nodes, (std::vector<Point>{{0, 0}, {0.5, 0.5}, {1, 1}}));
+  const auto counts = chord_face_counts(d, {0, 0}, {1, 1});
+  EXPECT_EQ(counts[0] % 2, 0u);
+  EXPECT_EQ(counts[1] % 2, 0u);
+}
+
+TEST(PolyReaderSize, OddFacesBesideAChordAreFixedOnTheBoundary) {
+  // Square of side 2 with a diagonal: sides 2 pieces, diagonal round(2.83) = 3:
+  // each triangle 2 + 2 + 3 = 7. The diagonal (longest) gets a fourth piece.
+  PolySpec spec;
+  add_polygon(spec, square(0, 0, 2));
+  add_segment(spec, {0, 0}, {2, 2});
+  const Domain d = read(poly_text(spec), PolyReadOptions{1.0});
+  ASSERT_EQ(d.leaders.size(), 1u);
+  EXPECT_EQ(d.leaders[0].edge_tags.size(), 4u);
+  EXPECT_EQ(d.loops[0].nodes.size(), 8u);
+}
+
+TEST(PolyReaderSize, FaceWithAHoleIsMadeEven) {
+  // Outer square of 40 pieces around a triangular hole of 3 + 1 + 3 pieces
+  // (sides 3, 1 and sqrt(10)): the hole's hypotenuse gets a fourth.
+  PolySpec spec;
+  add_polygon(spec, square(0, 0, 10));
+  add_polygon(spec, {{2, 2}, {5, 2}, {2, 3}});
+  spec.markers = {1, 1, 1, 1, 2, 3, 4};
+  spec.holes = {{2.5, 2.5}};
+  const Domain d = read(poly_text(spec), PolyReadOptions{1.0});
+  ASSERT_EQ(d.loops.size(), 2u);
+  EXPECT_EQ(d.loops[0].nodes.size(), 40u);
+  const std::vector<int>& tags = d.loops[1].edge_tags;
+  EXPECT_EQ(tags.size(), 8u);
+  EXPECT_EQ(std::count(tags.begin(), tags.end(), 3), 4);
+}
+
 TEST(PolyReaderSize, FixedEvenBoundaryIsKeptAsGiven) {
   PolySpec spec;
   add_polygon(spec, square(0, 0, 4));

@@ -4,82 +4,10 @@
 #include <tuple>
 
 #include "geometry/predicates.hpp"
+#include "io/poly_planar.hpp"
 
 namespace quadsplit::detail::poly {
 namespace {
-
-// Half-edges: edge e is 2e (a -> b) and 2e+1 (b -> a). Around every vertex
-// the live outgoing half-edges form a circular list sorted counter-clockwise
-// by direction, so faces can be walked and edges removed in O(1).
-class PlanarGraph {
- public:
-  PlanarGraph(const std::vector<Point>& points, const std::vector<std::pair<int, int>>& edges);
-
-  int vertex_count() const { return static_cast<int>(points_.size()); }
-  int degree(int v) const { return degree_[v]; }
-  int first_out(int v) const { return first_out_[v]; }
-  /// Next live outgoing half-edge counter-clockwise around the origin.
-  int ccw_next(int h) const { return next_[h]; }
-  int origin(int h) const { return (h & 1) ? edges_[h >> 1].second : edges_[h >> 1].first; }
-  int target(int h) const { return origin(h ^ 1); }
-  const Point& point(int v) const { return points_[v]; }
-  /// The half-edge after h along the face on h's left.
-  int face_next(int h) const { return prev_[h ^ 1]; }
-  void remove_edge(int e);
-
- private:
-  void unlink(int h);
-
-  const std::vector<Point>& points_;
-  const std::vector<std::pair<int, int>>& edges_;
-  std::vector<int> next_, prev_, first_out_, degree_;
-};
-
-PlanarGraph::PlanarGraph(const std::vector<Point>& points, const std::vector<std::pair<int, int>>& edges)
-    : points_(points), edges_(edges) {
-  const int half_edges = 2 * static_cast<int>(edges.size());
-  next_.assign(half_edges, -1);
-  prev_.assign(half_edges, -1);
-  first_out_.assign(points.size(), -1);
-  degree_.assign(points.size(), 0);
-  // Group outgoing half-edges by origin (counting sort), then sort each group by angle.
-  std::vector<int> start(points.size() + 1, 0);
-  for (int h = 0; h < half_edges; ++h) ++start[origin(h) + 1];
-  for (std::size_t v = 0; v < points.size(); ++v) start[v + 1] += start[v];
-  std::vector<int> order(half_edges);
-  std::vector<int> fill(start.begin(), start.end() - 1);
-  for (int h = 0; h < half_edges; ++h) order[fill[origin(h)]++] = h;
-  for (int v = 0; v < vertex_count(); ++v) {
-    const auto begin = order.begin() + start[v], end = order.begin() + start[v + 1];
-    const Point& o = points[v];
-    std::sort(begin, end, [&](int l, int r) { return angle_less(o, points[target(l)], points[target(r)]); });
-    const int n = start[v + 1] - start[v];
-    degree_[v] = n;
-    if (n == 0) continue;
-    first_out_[v] = *begin;
-    for (int k = 0; k < n; ++k) {
-      const int h = begin[k];
-      next_[h] = begin[(k + 1) % n];
-      prev_[h] = begin[(k + n - 1) % n];
-    }
-  }
-}
-
-void PlanarGraph::unlink(int h) {
-  const int v = origin(h);
-  if (--degree_[v] == 0) {
-    first_out_[v] = -1;
-    return;
-  }
-  next_[prev_[h]] = next_[h];
-  prev_[next_[h]] = prev_[h];
-  if (first_out_[v] == h) first_out_[v] = next_[h];
-}
-
-void PlanarGraph::remove_edge(int e) {
-  unlink(2 * e);
-  unlink(2 * e + 1);
-}
 
 /// Runs the three steps of decompose() and records each edge's role.
 class Decomposer {

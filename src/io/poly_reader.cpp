@@ -14,13 +14,18 @@
 //    get the next tags named "hole_1", "hole_2", ...; leader chains get
 //    B+1, B+2, ... named "leader_1", ..., where B = 1000 (or the next
 //    multiple of 1000 above the loop tags when there are 1000 or more loops).
-//  * Parity is checked per region (an outer loop with the holes directly
-//    inside it), which for one region is the total boundary edge count:
-//    an all-quad mesh of a region needs an even count. Leader edges count
-//    twice and never change it.
-//  * With options.size = H > 0 each segment gets k = max(1, round(len/H))
-//    equal pieces; in a region with an odd total the longest loop segment
-//    gets one piece more.
+//  * Parity, fixed boundary (size 0): checked per region (an outer loop with
+//    the holes directly inside it), which for one region is the total loop
+//    edge count; an all-quad mesh of a region needs an even count and leader
+//    edges, counted twice, never change it. Faces that chord leaders cut off
+//    inside a region are left to the mesher's own check.
+//  * Parity with options.size = H > 0: each segment gets k = max(1,
+//    round(len/H)) equal pieces, then every face walk of the domain (loop and
+//    leader edges around one face, leaders seen from both sides) is made even
+//    by one more piece on a few segments, longest first: for a plain region
+//    that is its longest segment; a chord leader may take the extra piece.
+//    (Each walk is made even on its own, which can cost one needless piece
+//    when a hole and the walk around it are both odd.)
 //  * Loops start at their lowest-numbered segment and run in its direction;
 //    loops that touch at a vertex, leaders outside the meshed region and hole
 //    points that are not in a hole are errors.
@@ -29,17 +34,18 @@
 //    boundary is a constraint inside the region, not a hole.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <filesystem>
 #include <istream>
-#include <iterator>
 #include <sstream>
 
 #include "geometry/predicates.hpp"
 #include "io/poly_checks.hpp"
 #include "io/poly_graph.hpp"
 #include "io/poly_nesting.hpp"
+#include "io/poly_parity.hpp"
 #include "io/poly_parse.hpp"
 #include "io/poly_text.hpp"
 #include "quadsplit/errors.hpp"
@@ -249,24 +255,15 @@ std::string odd_count_message(const RawPoly& raw, const Decomposition& d, const 
          "or mesh with --size H to subdivide";
 }
 
-/// Makes every region's loop edge count even: with a size, by giving the
-/// longest loop segment of an odd region one more piece; without, an error.
-void make_regions_even(const RawPoly& raw, const Geometry& g, const Decomposition& d, const Nesting& nesting,
-                       bool fixed_boundary, std::vector<int>& pieces) {
+/// Fixed boundary: every region's loop edge count must already be even.
+void check_regions_even(const RawPoly& raw, const Decomposition& d, const Nesting& nesting,
+                        const std::vector<int>& pieces) {
   const std::vector<int> region = regions_of(nesting);
   std::vector<long long> total(d.loops.size(), 0);
-  std::vector<int> longest(d.loops.size(), -1);
   for (std::size_t l = 0; l < d.loops.size(); ++l)
-    for (int s : d.loops[l].segments) {
-      total[region[l]] += pieces[s];
-      int& best = longest[region[l]];
-      if (best < 0 || g.lengths[s] > g.lengths[best]) best = s;
-    }
-  for (std::size_t r = 0; r < d.loops.size(); ++r) {
-    if (total[r] % 2 == 0) continue;
-    if (fixed_boundary) fail_in(raw.file, odd_count_message(raw, d, region, pieces, static_cast<int>(r), total[r]));
-    ++pieces[longest[r]];
-  }
+    for (int s : d.loops[l].segments) total[region[l]] += pieces[s];
+  for (std::size_t r = 0; r < d.loops.size(); ++r)
+    if (total[r] % 2 != 0) fail_in(raw.file, odd_count_message(raw, d, region, pieces, static_cast<int>(r), total[r]));
 }
 
 // ---------------------------------------------------------------------------
@@ -319,7 +316,10 @@ Domain build_domain(const RawPoly& raw, const PolyReadOptions& options, std::vec
 
   const Tags tags = uses_markers(raw) ? marker_tags(raw, d) : chain_tags(raw, d, nesting);
   std::vector<int> pieces = subdivision_counts(raw, g, options.size);
-  make_regions_even(raw, g, d, nesting, options.size == 0.0, pieces);
+  if (options.size == 0.0)
+    check_regions_even(raw, d, nesting, pieces);
+  else
+    detail::poly::make_face_walks_even(g.points, g.segments, g.lengths, d, nesting.depth, pieces);
 
   Domain domain;
   domain.loops.reserve(d.loops.size());
@@ -332,7 +332,9 @@ Domain build_domain(const RawPoly& raw, const PolyReadOptions& options, std::vec
 }
 
 std::string read_all(std::istream& in, const std::string& name) {
-  std::string content{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::string content;
+  std::array<char, 1 << 16> chunk;
+  while (in.read(chunk.data(), chunk.size()) || in.gcount() > 0) content.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
   if (in.bad()) fail_in(name, "reading failed; check that the file is readable");
   return content;
 }
