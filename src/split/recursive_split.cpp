@@ -1,6 +1,8 @@
 #include "split/recursive_split.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "domain/planar_graph.hpp"
 #include "geometry/convex_quad.hpp"
@@ -53,6 +55,7 @@ bool resolve_six(const Walk& walk, WorkMesh& work) {
 
 void fallback(const Walk& walk, WorkMesh& work, SplitStats& stats) {
   ++stats.fallbacks;
+  if (std::getenv("QS_STATS")) std::fprintf(stderr, "fallback n=%zu\n", walk.size());
   if (!quadrangulate_by_triangles(walk, work))
     throw MeshingError("could not quadrangulate a loop of " + std::to_string(walk.size()) + " nodes",
                        "near " + describe(work.pts[walk[0]]));
@@ -97,6 +100,7 @@ SplitStats split_all(std::vector<Walk> loops, WorkMesh& work, const MeshOptions&
     stack.push_back({std::move(second), item.depth + 1});
     stack.push_back({std::move(first), item.depth + 1});
   }
+  if (std::getenv("QS_STATS")) std::fprintf(stderr, "splits %zu six %zu fallbacks %zu\n", stats.splits, stats.six_node, stats.fallbacks);
   return stats;
 }
 

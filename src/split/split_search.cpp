@@ -86,14 +86,18 @@ class SplitSearch {
       : walk_(walk), work_(work), w_(w), diagonal_(diagonal), g_(walk, work), n_(static_cast<int>(walk.size())) {}
 
   std::optional<SplitChoice> run() {
-    // First the best few by cost; if none of them is valid, all of them.
-    for (std::size_t keep : {std::size_t{32}, std::size_t{1} << 30}) {
+    // First the best few by cost; if none of them is valid, all of them;
+    // last, cuts that cut off a single corner (a 3-node half needs three
+    // nodes on a short line: a dense, badly shaped 4-1-1 patch).
+    for (int pass = 0; pass < 3; ++pass) {
+      allow_corner_cuts_ = pass == 2;
+      const std::size_t keep = pass == 0 ? 32 : std::size_t{1} << 30;
       std::vector<Scored> cands = best_candidates(keep);
       std::sort(cands.begin(), cands.end());
       for (const Scored& c : cands) {
         if (auto m = validate(c.a, c.b)) return SplitChoice{c.a, c.b, *m, c.cost};
       }
-      if (cands.size() < keep) break;
+      if (pass == 0 && cands.size() < keep) pass = 1;  // the first pass already saw them all
     }
     return std::nullopt;
   }
@@ -104,6 +108,7 @@ class SplitSearch {
   // come in validate).
   double cost(int a, int b) const {
     if (walk_[a] == walk_[b]) return INFINITY;
+    if (!allow_corner_cuts_ && (b - a == 2 || n_ - (b - a) == 2)) return INFINITY;
     const double a1 = g_.half_area2(a, b);
     const double a2 = g_.area2 - a1;
     if (!(a1 > 0.0) || !(a2 > 0.0)) return INFINITY;
@@ -241,6 +246,7 @@ class SplitSearch {
   WalkGeometry g_;
   int n_;
   std::optional<SegmentGrid> grid_;
+  bool allow_corner_cuts_ = false;
 };
 
 }  // namespace
