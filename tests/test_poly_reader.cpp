@@ -5,16 +5,21 @@
 #include <gtest/gtest.h>
 
 #include <array>
-#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <numeric>
+#include <random>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "geometry/predicates.hpp"
+#include "io/poly_checks.hpp"
+#include "io/poly_graph.hpp"
 #include "quadsplit/errors.hpp"
 #include "quadsplit/io.hpp"
 
@@ -54,6 +59,17 @@ std::string error_of(const std::string& text, const PolyReadOptions& options = {
   if (text.find('\n') != std::string::npos) return ::testing::AssertionFailure() << "message has several lines";
   return ::testing::AssertionSuccess();
 }
+
+/// Processor time of this process in seconds: unlike wall time it does not
+/// grow when other jobs share the machine.
+double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+/// Time limits hold for optimized builds; sanitizer or debug builds only run the checks.
+#ifdef NDEBUG
+constexpr bool kCheckTimes = true;
+#else
+constexpr bool kCheckTimes = false;
+#endif
 
 /// A .poly text: 1-based ids unless told, no attributes or markers unless given.
 struct PolySpec {
@@ -572,12 +588,14 @@ TEST(PolyReaderErrors, MissingSegmentSection) {
 }
 
 TEST(PolyReaderErrors, AbsurdVertexCountFailsFast) {
-  const auto start = std::chrono::steady_clock::now();
+  const double start = cpu_seconds();
   const std::string msg = error_of("2000000000 2 0 0\n1 0 0\n2 1 0\n");
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = cpu_seconds() - start;
   EXPECT_TRUE(IsLineError(msg, 1));
   EXPECT_TRUE(Contains(msg, "ends after 2 vertices but this header declares 2000000000"));
-  EXPECT_LT(seconds, 0.1);
+  if (kCheckTimes) {
+    EXPECT_LT(seconds, 0.1);
+  }
 }
 
 TEST(PolyReaderErrors, AbsurdSegmentAndHoleCountsFailFast) {
@@ -821,9 +839,11 @@ TEST(PolyReaderErrors, LeaderOutsideTheBoundary) {
 }
 
 TEST(PolyReaderErrors, SizeTooSmall) {
-  const auto start = std::chrono::steady_clock::now();
+  const double start = cpu_seconds();
   const std::string msg = error_of(kUnitSquare, PolyReadOptions{1e-9});
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 0.1);
+  if (kCheckTimes) {
+    EXPECT_LT(cpu_seconds() - start, 0.1);
+  }
   EXPECT_EQ(msg, "test.poly: --size 1e-09 is too small: it would give about 4000000000 boundary nodes; use a larger size");
 }
 
@@ -879,6 +899,140 @@ TEST(PolyReaderErrors, EmptyFile) {
 }
 
 // ---------------------------------------------------------------------------
+// Robustness.
+
+TEST(PolyReaderRobustness, EveryPrefixOfAFileReadsOrFailsWithALocation) {
+  std::ifstream in(std::string(QUADSPLIT_TEST_DATA) + "/poly/commented.poly");
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  ASSERT_FALSE(text.empty());
+  int read_fine = 0;
+  for (std::size_t n = 0; n <= text.size(); ++n) {
+    try {
+      read(text.substr(0, n));
+      ++read_fine;
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(what.rfind("test.poly", 0), 0u) << what;
+      EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    }
+  }
+  EXPECT_GT(read_fine, 0);  // at least the whole file (and its prefixes missing only the end comments)
+}
+
+/// Brute force: do two segments meet other than at a shared end vertex?
+bool any_bad_pair(const detail::poly::RawPoly& poly) {
+  const auto at = [&](int v) { return poly.vertices[static_cast<std::size_t>(v)].p; };
+  for (std::size_t i = 0; i < poly.segments.size(); ++i)
+    for (std::size_t j = i + 1; j < poly.segments.size(); ++j) {
+      const auto& s = poly.segments[i];
+      const auto& t = poly.segments[j];
+      const std::set<int> ends{s.a, s.b, t.a, t.b};
+      if (ends.size() == 2) return true;  // the same pair twice
+      if (ends.size() == 3) {
+        const int shared = (s.a == t.a || s.a == t.b) ? s.a : s.b;
+        const int p = s.a == shared ? s.b : s.a;
+        const int q = t.a == shared ? t.b : t.a;
+        if (detail::on_segment(at(p), at(shared), at(q)) || detail::on_segment(at(q), at(shared), at(p))) return true;
+      } else if (detail::segments_intersect(at(s.a), at(s.b), at(t.a), at(t.b))) {
+        return true;
+      }
+    }
+  return false;
+}
+
+TEST(PolyReaderRobustness, SegmentChecksAgreeWithBruteForce) {
+  // Random segments between points of a small integer lattice (many touching
+  // and collinear cases), shifted far from the origin or scaled down at times.
+  std::mt19937 rng(12345);
+  int bad_inputs = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    detail::poly::RawPoly poly;
+    poly.file = poly.vertex_file = "test.poly";
+    const int lattice = 2 + trial % 7;
+    const double offset = trial % 3 == 0 ? 1e6 : 0.0;
+    const double scale = trial % 5 == 0 ? 1e-3 : 1.0;
+    std::set<std::pair<int, int>> points;
+    std::uniform_int_distribution<int> coordinate(0, lattice);
+    const std::size_t wanted = std::min<std::size_t>(3 + trial % 10, static_cast<std::size_t>((lattice + 1) * (lattice + 1)));
+    while (points.size() < wanted) points.insert({coordinate(rng), coordinate(rng)});
+    for (const auto& [x, y] : points) poly.vertices.push_back({{offset + scale * x, offset + scale * y}, 1});
+    std::uniform_int_distribution<int> vertex(0, static_cast<int>(poly.vertices.size()) - 1);
+    for (int k = 0; k < 1 + trial % 9; ++k) {
+      const int a = vertex(rng), b = vertex(rng);
+      if (a != b) poly.segments.push_back({a, b, 0, k + 2});
+    }
+    bool rejected = false;
+    try {
+      detail::poly::check_segment_geometry(poly);
+    } catch (const InputError&) {
+      rejected = true;
+    }
+    const bool bad = any_bad_pair(poly);
+    bad_inputs += bad;
+    ASSERT_EQ(rejected, bad) << "trial " << trial;
+  }
+  EXPECT_GT(bad_inputs, 300);  // both outcomes are exercised
+  EXPECT_LT(bad_inputs, 2700);
+}
+
+TEST(PolyReaderRobustness, DecompositionPartitionsRandomPlanarGraphs) {
+  // Random subsets of the edges of a triangulated lattice: every edge ends in
+  // exactly one loop or leader, loops are simple and share no vertex, leaders
+  // are open and pass no loop vertex in their interior.
+  std::mt19937 rng(777);
+  int decomposed = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    const int n = 2 + trial % 6;
+    std::vector<Point> points;
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) points.push_back({static_cast<double>(i), static_cast<double>(j)});
+    const auto id = [&](int i, int j) { return j * (n + 1) + i; };
+    std::vector<std::pair<int, int>> edges;
+    std::bernoulli_distribution keep(0.4 + 0.06 * (trial % 10));
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) {
+        if (i < n && keep(rng)) edges.emplace_back(id(i, j), id(i + 1, j));
+        if (j < n && keep(rng)) edges.emplace_back(id(i, j), id(i, j + 1));
+        if (i < n && j < n && keep(rng))
+          edges.push_back((i + j + trial) % 2 ? std::make_pair(id(i, j), id(i + 1, j + 1))
+                                              : std::make_pair(id(i + 1, j), id(i, j + 1)));
+      }
+    const detail::poly::Decomposition d = detail::poly::decompose(points, edges);
+    if (d.pinch_vertex >= 0) continue;
+    ++decomposed;
+    std::vector<int> uses(edges.size(), 0);
+    std::vector<char> on_loop(points.size(), 0);
+    const auto joins = [&](int e, int a, int b) {
+      return (edges[e].first == a && edges[e].second == b) || (edges[e].first == b && edges[e].second == a);
+    };
+    for (const auto& loop : d.loops) {
+      const std::size_t size = loop.vertices.size();
+      ASSERT_EQ(loop.segments.size(), size);
+      ASSERT_GE(size, 3u);
+      for (std::size_t k = 0; k < size; ++k) {
+        EXPECT_TRUE(joins(loop.segments[k], loop.vertices[k], loop.vertices[(k + 1) % size]));
+        ++uses[loop.segments[k]];
+        EXPECT_FALSE(on_loop[loop.vertices[k]]) << "trial " << trial;
+        on_loop[loop.vertices[k]] = 1;
+      }
+    }
+    for (const auto& leader : d.leaders) {
+      ASSERT_EQ(leader.vertices.size(), leader.segments.size() + 1);
+      EXPECT_NE(leader.vertices.front(), leader.vertices.back());
+      for (std::size_t k = 0; k < leader.segments.size(); ++k) {
+        EXPECT_TRUE(joins(leader.segments[k], leader.vertices[k], leader.vertices[k + 1]));
+        ++uses[leader.segments[k]];
+        if (k > 0) {
+          EXPECT_FALSE(on_loop[leader.vertices[k]]) << "trial " << trial;
+        }
+      }
+    }
+    for (int u : uses) ASSERT_EQ(u, 1) << "trial " << trial;
+  }
+  EXPECT_GT(decomposed, 300);
+}
+
+// ---------------------------------------------------------------------------
 // Scale: 35,000 segments and 1,521 holes read well under a second.
 
 TEST(PolyReaderScale, ManyHolesAndSegments) {
@@ -905,14 +1059,16 @@ TEST(PolyReaderScale, ManyHolesAndSegments) {
       spec.holes.push_back(c);
     }
   const std::string text = poly_text(spec);
-  const auto start = std::chrono::steady_clock::now();
+  const double start = cpu_seconds();
   const Domain d = read(text);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = cpu_seconds() - start;
   EXPECT_EQ(d.loops.size(), 1522u);
   EXPECT_EQ(spec.segments.size(), 35020u);
   EXPECT_EQ(d.hole_points.size(), 1521u);
   EXPECT_EQ(d.tag_names.at(1522), "hole_1521");
-  EXPECT_LT(seconds, 1.0) << "reading took " << seconds << " s";
+  if (kCheckTimes) {
+    EXPECT_LT(seconds, 1.0) << "reading took " << seconds << " s of processor time";
+  }
 }
 
 }  // namespace
