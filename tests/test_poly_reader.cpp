@@ -344,13 +344,15 @@ TEST(PolyReaderLoops, FreeLeaderIsOneChain) {
 }
 
 TEST(PolyReaderLoops, SquareWithDiagonalChord) {
+  // Midpoints on the bottom and top sides make both triangles 4 edges.
+  const std::vector<Point> hexagon{{0, 0}, {0.5, 0}, {1, 0}, {1, 1}, {0.5, 1}, {0, 1}};
   PolySpec spec;
-  add_polygon(spec, square(0, 0, 1));
+  add_polygon(spec, hexagon);
   add_segment(spec, {0, 0}, {1, 1});
   const Domain d = read(poly_text(spec));
   ASSERT_EQ(d.loops.size(), 1u);
   ASSERT_EQ(d.leaders.size(), 1u);
-  EXPECT_EQ(d.loops[0].nodes, square(0, 0, 1));
+  EXPECT_EQ(d.loops[0].nodes, hexagon);
   EXPECT_EQ(d.leaders[0].nodes, (std::vector<Point>{{0, 0}, {1, 1}}));
 }
 
@@ -407,12 +409,14 @@ TEST(PolyReaderLoops, CrossInsideASquareGivesFourLeaders) {
 }
 
 TEST(PolyReaderLoops, ClosedShapeAgainstTheBoundaryBecomesOpenLeaders) {
-  // A triangle hanging from corner (0,0) cannot be a hole (it would touch the
-  // boundary); it is a constraint, cut into open chains.
+  // A quadrilateral hanging from corner (0,0) cannot be a hole (it would
+  // touch the boundary); it is a constraint, cut into open chains. (Whether
+  // a part enclosed by leaders alone can be meshed is the mesher's call.)
   PolySpec spec;
   add_polygon(spec, square(0, 0, 4));
   add_segment(spec, {0, 0}, {2, 1});
-  add_segment(spec, {2, 1}, {1, 2});
+  add_segment(spec, {2, 1}, {2, 2});
+  add_segment(spec, {2, 2}, {1, 2});
   add_segment(spec, {1, 2}, {0, 0});
   const Domain d = read(poly_text(spec));
   ASSERT_EQ(d.loops.size(), 1u);
@@ -422,7 +426,7 @@ TEST(PolyReaderLoops, ClosedShapeAgainstTheBoundaryBecomesOpenLeaders) {
     EXPECT_NE(leader.nodes.front(), leader.nodes.back());
     edges += leader.edge_tags.size();
   }
-  EXPECT_EQ(edges, 3u);
+  EXPECT_EQ(edges, 4u);
 }
 
 TEST(PolyReaderLoops, LeaderMarkersAreNamedLeader) {
@@ -625,6 +629,13 @@ TEST(PolyReaderErrors, InfiniteCoordinate) {
   EXPECT_TRUE(Contains(msg, "not a finite number"));
 }
 
+TEST(PolyReaderErrors, HugeCoordinate) {
+  const std::string msg = error_of("4 2 0 0\n1 0 0\n2 1e200 0\n3 1 1\n4 0 1\n4 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n");
+  EXPECT_TRUE(IsLineError(msg, 3));
+  EXPECT_TRUE(Contains(msg, "x coordinate of vertex 2 is '1e200', too large for exact geometry"));
+  EXPECT_TRUE(Contains(msg, "rescale the coordinates"));
+}
+
 TEST(PolyReaderErrors, ExtraTokensOnAVertexLine) {
   const std::string msg = error_of("4 2 0 0\n1 0 0\n2 1 0 junk\n3 1 1\n4 0 1\n4 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n");
   EXPECT_TRUE(IsLineError(msg, 3));
@@ -788,6 +799,34 @@ TEST(PolyReaderErrors, OddFixedCountInOneOfTwoRegions) {
   const std::string msg = error_of(poly_text(spec));
   EXPECT_TRUE(Contains(msg, "test.poly: the region whose outer loop starts at segment 5 (line 14) has 3 boundary edges"));
   EXPECT_TRUE(Contains(msg, "--size H"));
+}
+
+TEST(PolyReaderErrors, OddPartCutOffByAChord) {
+  // The diagonal cuts the square (4 edges, even) into two triangles of 3.
+  PolySpec spec;
+  add_polygon(spec, square(0, 0, 1));
+  add_segment(spec, {0, 0}, {1, 1});
+  const std::string msg = error_of(poly_text(spec));
+  EXPECT_TRUE(IsLineError(msg, 11));
+  EXPECT_TRUE(Contains(msg, "leaders cut a region into parts, and the part bounded by segment 1 (line 7), "
+                            "segment 2 (line 8), segment 5 (line 11) has 3 edges"));
+  EXPECT_TRUE(Contains(msg, "add or remove one vertex on that part's boundary, or mesh with --size H"));
+}
+
+TEST(PolyReaderErrors, EvenPartsBesideAChordAreAccepted) {
+  // A vertex on the diagonal makes both triangles 4: accepted.
+  PolySpec spec;
+  add_polygon(spec, square(0, 0, 1));
+  add_segment(spec, {0, 0}, {0.5, 0.5});
+  add_segment(spec, {0.5, 0.5}, {1, 1});
+  const Domain d = read(poly_text(spec));
+  EXPECT_EQ(d.leaders.size(), 1u);
+  // A hole floating beside a leader tree: the region total decides (5 + 5).
+  PolySpec floating;
+  add_polygon(floating, {{0, 0}, {4, 0}, {4, 4}, {0, 4}, {0, 2}});
+  add_polygon(floating, {{1, 1}, {2, 1}, {2.5, 2}, {2, 3}, {1, 3}});
+  add_segment(floating, {4, 4}, {3, 3});
+  EXPECT_EQ(read(poly_text(floating)).loops.size(), 2u);
 }
 
 TEST(PolyReaderErrors, HolePointInsideTheDomain) {

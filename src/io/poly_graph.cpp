@@ -14,7 +14,7 @@ class Decomposer {
  public:
   Decomposer(const std::vector<Point>& points, const std::vector<std::pair<int, int>>& edges)
       : graph_(points, edges), edge_count_(static_cast<int>(edges.size())), on_loop_(points.size(), 0),
-        is_leader_(edges.size(), 0) {}
+        is_leader_(edges.size(), 0), walked_(points.size(), 0) {}
 
   /// Fills result.loops and returns the leader edges' flags; stops at a pinch.
   void run(Decomposition& result);
@@ -37,6 +37,8 @@ class Decomposer {
   std::vector<char> on_loop_;
   std::vector<char> is_leader_;
   std::vector<int> peel_queue_;
+  std::vector<int> walked_;  ///< == walk_stamp_ for vertices of the walk in progress
+  int walk_stamp_ = 0;
 };
 
 void Decomposer::peel_free_ends() {
@@ -139,16 +141,16 @@ bool Decomposer::extract_outer_loop(const std::vector<int>& component, Decomposi
     if (orient2d(c, graph_.point(graph_.target(start)), graph_.point(graph_.target(h))) > 0) start = h;
 
   Chain loop;
-  std::vector<char> visited(graph_.vertex_count(), 0);
+  ++walk_stamp_;
   int h = start;
   do {
     const int v = graph_.origin(h);
-    if (visited[v]) {
+    if (walked_[v] == walk_stamp_) {
       result.pinch_vertex = v;
       result.pinch_degree = graph_.degree(v);
       return false;
     }
-    visited[v] = 1;
+    walked_[v] = walk_stamp_;
     loop.vertices.push_back(v);
     loop.segments.push_back(h >> 1);
     h = graph_.face_next(h);

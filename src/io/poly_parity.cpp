@@ -57,7 +57,61 @@ class UnionFind {
   std::vector<int> parent_;
 };
 
+/// Loop of each segment, -1 for leader segments.
+std::vector<int> loop_of_segments(std::size_t segment_count, const Decomposition& d) {
+  std::vector<int> loop_of(segment_count, -1);
+  for (std::size_t l = 0; l < d.loops.size(); ++l)
+    for (int s : d.loops[l].segments) loop_of[s] = static_cast<int>(l);
+  return loop_of;
+}
+
+/// Per region (indexed by its outer loop): 1 if all its loops are in one
+/// connected piece of the segment graph, so no part of it floats inside a face.
+std::vector<char> connected_regions(std::size_t point_count, const std::vector<std::pair<int, int>>& segments,
+                                    const Decomposition& d, const std::vector<int>& region) {
+  UnionFind pieces(static_cast<int>(point_count));
+  for (const auto& [a, b] : segments) pieces.unite(a, b);
+  std::vector<char> connected(d.loops.size(), 1);
+  for (std::size_t l = 0; l < d.loops.size(); ++l) {
+    const int outer = region[l];
+    if (pieces.find(d.loops[l].vertices.front()) != pieces.find(d.loops[outer].vertices.front()))
+      connected[outer] = 0;
+  }
+  return connected;
+}
+
 }  // namespace
+
+std::vector<OddFace> odd_faces(const std::vector<Point>& points, const std::vector<std::pair<int, int>>& segments,
+                               const Decomposition& d, const std::vector<int>& depth, const std::vector<int>& region,
+                               const std::vector<int>& pieces) {
+  const PlanarGraph graph(points, segments);
+  const FaceWalks walks = trace_face_walks(graph);
+  const std::vector<char> in_domain = walks_in_domain(points, segments, d, depth, walks);
+  const std::vector<int> loop_of = loop_of_segments(segments.size(), d);
+  const std::vector<char> connected = connected_regions(points.size(), segments, d, region);
+
+  std::vector<OddFace> faces(walks.count);
+  std::vector<int> region_of_walk(walks.count, -1);
+  for (int h = 0; h < graph.half_edge_count(); ++h) {
+    const int w = walks.walk_of[h];
+    const int s = h >> 1;
+    faces[w].edges += pieces[s];
+    faces[w].segments.push_back(s);
+    if (loop_of[s] >= 0) region_of_walk[w] = region[loop_of[s]];
+  }
+  std::vector<OddFace> odd;
+  for (int w = 0; w < walks.count; ++w) {
+    // Walks of leaders only are left to the mesher (it refuses them).
+    if (!in_domain[w] || faces[w].edges % 2 == 0 || region_of_walk[w] < 0 || !connected[region_of_walk[w]])
+      continue;
+    std::vector<int>& around = faces[w].segments;
+    std::sort(around.begin(), around.end());
+    around.erase(std::unique(around.begin(), around.end()), around.end());
+    odd.push_back(std::move(faces[w]));
+  }
+  return odd;
+}
 
 void make_face_walks_even(const std::vector<Point>& points, const std::vector<std::pair<int, int>>& segments,
                           const std::vector<double>& lengths, const Decomposition& d,

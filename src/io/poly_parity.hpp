@@ -21,4 +21,19 @@ void make_face_walks_even(const std::vector<Point>& points, const std::vector<st
                           const std::vector<double>& lengths, const Decomposition& d,
                           const std::vector<int>& depth, std::vector<int>& pieces);
 
+/// A face of the domain with an odd edge count.
+struct OddFace {
+  std::vector<int> segments;  ///< around the face, each once (sorted)
+  long long edges = 0;        ///< leader edges counted on both sides
+};
+
+/// Fixed boundary check beyond the regions' totals: leaders that cut a region
+/// into parts need every part even too. A face walk is a whole face unless a
+/// hole of its region is a separate piece of the graph (then it may sit in
+/// the face, and only the region total is checked). `region[l]` is the outer
+/// loop of loop l's region. Returns the odd faces found.
+std::vector<OddFace> odd_faces(const std::vector<Point>& points, const std::vector<std::pair<int, int>>& segments,
+                               const Decomposition& d, const std::vector<int>& depth, const std::vector<int>& region,
+                               const std::vector<int>& pieces);
+
 }  // namespace quadsplit::detail::poly

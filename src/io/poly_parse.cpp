@@ -106,8 +106,8 @@ std::vector<RawVertex> read_vertices(PolyText& text, const VertexHeader& header,
     check_sequence(text, line, id, i, first_id, "vertex");
     const std::string name = "vertex " + std::to_string(id);
     RawVertex v;
-    v.p.x = text.finite_number(line, 1, "x coordinate of " + name);
-    v.p.y = text.finite_number(line, 2, "y coordinate of " + name);
+    v.p.x = text.coordinate(line, 1, "x coordinate of " + name);
+    v.p.y = text.coordinate(line, 2, "y coordinate of " + name);
     for (long long k = 0; k < header.attributes; ++k)
       text.any_number(line, static_cast<std::size_t>(3 + k), "attribute " + std::to_string(k + 1) + " of " + name);
     if (header.markers) text.integer(line, expected - 1, "boundary marker of " + name);
@@ -180,8 +180,8 @@ void read_holes(PolyText& text, const TextLine header, RawPoly& poly) {
     const long long id = text.integer(line, 0, "hole id");
     check_sequence(text, line, id, i, first_id, "hole");
     RawHole h;
-    h.p.x = text.finite_number(line, 1, "x coordinate of hole " + std::to_string(id));
-    h.p.y = text.finite_number(line, 2, "y coordinate of hole " + std::to_string(id));
+    h.p.x = text.coordinate(line, 1, "x coordinate of hole " + std::to_string(id));
+    h.p.y = text.coordinate(line, 2, "y coordinate of hole " + std::to_string(id));
     h.line = line.number;
     poly.holes.push_back(h);
   }

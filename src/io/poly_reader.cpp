@@ -17,8 +17,10 @@
 //  * Parity, fixed boundary (size 0): checked per region (an outer loop with
 //    the holes directly inside it), which for one region is the total loop
 //    edge count; an all-quad mesh of a region needs an even count and leader
-//    edges, counted twice, never change it. Faces that chord leaders cut off
-//    inside a region are left to the mesher's own check.
+//    edges, counted twice, never change it. Leaders that cut a region into
+//    parts need every part even as well: checked here when the region's holes
+//    are all joined to its outer loop by segments (then each face walk is a
+//    whole part), otherwise left to the mesher's own check.
 //  * Parity with options.size = H > 0: each segment gets k = max(1,
 //    round(len/H)) equal pieces, then every face walk of the domain (loop and
 //    leader edges around one face, leaders seen from both sides) is made even
@@ -39,9 +41,7 @@
 #include <fstream>
 #include <filesystem>
 #include <istream>
-#include <sstream>
 
-#include "geometry/predicates.hpp"
 #include "io/poly_checks.hpp"
 #include "io/poly_graph.hpp"
 #include "io/poly_nesting.hpp"
@@ -119,7 +119,7 @@ Decomposition decompose_checked(const RawPoly& raw, const Geometry& g) {
   return d;
 }
 
-/// Every leader must run inside the meshed region (odd nesting depth).
+/// Every leader must run inside the meshed region (inside an odd number of loops).
 void check_leaders_inside(const RawPoly& raw, const Geometry& g, const Decomposition& d, LoopLocator& locator) {
   std::vector<char> on_loop(g.points.size(), 0);
   for (const Chain& loop : d.loops)
@@ -266,6 +266,31 @@ void check_regions_even(const RawPoly& raw, const Decomposition& d, const Nestin
     if (total[r] % 2 != 0) fail_in(raw.file, odd_count_message(raw, d, region, pieces, static_cast<int>(r), total[r]));
 }
 
+/// Fixed boundary: leaders that cut a region into parts need each part even.
+void check_parts_even(const RawPoly& raw, const Geometry& g, const Decomposition& d, const Nesting& nesting,
+                      const std::vector<int>& pieces) {
+  const auto odd = detail::poly::odd_faces(g.points, g.segments, d, nesting.depth, regions_of(nesting), pieces);
+  if (odd.empty()) return;
+  const detail::poly::OddFace& face = odd.front();
+  std::vector<char> is_loop_segment(raw.segments.size(), 0);
+  for (const Chain& loop : d.loops)
+    for (int s : loop.segments) is_loop_segment[s] = 1;
+  constexpr std::size_t kListed = 6;
+  std::string around;
+  for (std::size_t k = 0; k < face.segments.size() && k < kListed; ++k)
+    around += (k == 0 ? "" : ", ") + raw.describe_segment(face.segments[k]);
+  if (face.segments.size() > kListed) around += ", ...";
+  // Located at its first leader segment: a leader is what cuts the part off.
+  const auto leader = std::find_if(face.segments.begin(), face.segments.end(), [&](int s) { return !is_loop_segment[s]; });
+  const int at = leader != face.segments.end() ? *leader : face.segments.front();
+  fail_at(raw.file, raw.segments[at].line,
+          "leaders cut a region into parts, and the part bounded by " + around + " has " +
+              std::to_string(face.edges) +
+              " edges (a leader edge counts on both of its sides), an odd number; an all-quad mesh needs an "
+              "even count in every part: add or remove one vertex on that part's boundary, or mesh with "
+              "--size H to subdivide");
+}
+
 // ---------------------------------------------------------------------------
 // Output chains.
 
@@ -316,10 +341,12 @@ Domain build_domain(const RawPoly& raw, const PolyReadOptions& options, std::vec
 
   const Tags tags = uses_markers(raw) ? marker_tags(raw, d) : chain_tags(raw, d, nesting);
   std::vector<int> pieces = subdivision_counts(raw, g, options.size);
-  if (options.size == 0.0)
+  if (options.size == 0.0) {
     check_regions_even(raw, d, nesting, pieces);
-  else
+    check_parts_even(raw, g, d, nesting, pieces);
+  } else {
     detail::poly::make_face_walks_even(g.points, g.segments, g.lengths, d, nesting.depth, pieces);
+  }
 
   Domain domain;
   domain.loops.reserve(d.loops.size());

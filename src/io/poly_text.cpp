@@ -114,6 +114,15 @@ double PolyText::finite_number(const TextLine& line, std::size_t index, const st
   return value;
 }
 
+double PolyText::coordinate(const TextLine& line, std::size_t index, const std::string& what) const {
+  constexpr double kMaxMagnitude = 1e150;
+  const double value = finite_number(line, index, what);
+  if (std::fabs(value) > kMaxMagnitude)
+    fail(line.number, "the " + what + " is " + quoted(line.tokens[index]) +
+                          ", too large for exact geometry (at most 1e150 in magnitude); rescale the coordinates");
+  return value;
+}
+
 void PolyText::expect_tokens(const TextLine& line, std::size_t expected, const std::string& what,
                              const std::string& layout, const std::string& hint) const {
   const std::size_t found = line.tokens.size();

@@ -52,6 +52,9 @@ class PolyText {
   long long integer(const TextLine& line, std::size_t index, const std::string& what) const;
   /// Token `index` of `line` as a finite number.
   double finite_number(const TextLine& line, std::size_t index, const std::string& what) const;
+  /// Token `index` of `line` as a coordinate: finite and at most 1e150 in
+  /// magnitude, so the exact predicates' products cannot overflow.
+  double coordinate(const TextLine& line, std::size_t index, const std::string& what) const;
   /// Token `index` of `line` as any number (NaN/Inf accepted).
   double any_number(const TextLine& line, std::size_t index, const std::string& what) const;
 
