@@ -331,8 +331,9 @@ Polygon circle_hole(Random& random, const Disc& disc, double spacing) {
   return circle;
 }
 
-/// Try to find a disc for one more hole: inside the outline, `margin` plus
-/// its radius away from the outline and from the other discs.
+/// Try to find a disc for one more hole: its center inside the outline, and
+/// the disc a margin of `outline_spacing` (at least the hole's own spacing)
+/// away from the outline and from the other discs.
 bool place_disc(Random& random, const Polygon& outline, const std::vector<Disc>& discs, const HoleSizes& sizes,
                 double outline_spacing, Disc& disc) {
   const auto [x_low, x_high] = std::minmax_element(outline.begin(), outline.end(),
@@ -342,7 +343,7 @@ bool place_disc(Random& random, const Polygon& outline, const std::vector<Disc>&
   for (int attempt = 0; attempt < 200; ++attempt) {
     disc.radius = random.uniform(sizes.min_radius, sizes.max_radius);
     disc.center = {random.uniform(x_low->x, x_high->x), random.uniform(y_low->y, y_high->y)};
-    const double margin = outline_spacing;  // >= the hole's own spacing
+    const double margin = outline_spacing;
     if (!inside(disc.center, outline) || distance_to_polygon(disc.center, outline) < disc.radius + margin) continue;
     const bool apart = std::all_of(discs.begin(), discs.end(), [&](const Disc& other) {
       return distance(disc.center, other.center) >= disc.radius + other.radius + margin;
@@ -421,6 +422,7 @@ int tag_of(const std::vector<int>& tags, std::size_t edge) { return tags.empty()
 
 Domain random_star_domain(std::uint64_t seed) {
   Random random(seed);
+  // Hole radii against an outline of radius 0.45..1.55.
   Domain domain = with_holes(random, star_outline(random), HoleSizes{0.03, 0.2});
   make_edge_count_even(domain);
   return domain;
