@@ -31,6 +31,9 @@
 //  * Loops start at their lowest-numbered segment and run in its direction;
 //    loops that touch at a vertex, leaders outside the meshed region and hole
 //    points that are not in a hole are errors.
+//  * Coordinates must be finite and at most 1e150 in magnitude (so the exact
+//    predicates cannot overflow); header counts are never trusted for
+//    allocation (a count beyond the file's lines fails at the end of file).
 //  * After a loop is found, the other segments at its vertices are leaders
 //    (they hang off the boundary); so a closed shape drawn against the
 //    boundary is a constraint inside the region, not a hole.
