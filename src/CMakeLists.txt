@@ -1,4 +1,5 @@
 # One folder per pipeline stage; each adds its files to the quadsplit target.
+add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(domain)
 add_subdirectory(split)

@@ -24,6 +24,12 @@ struct WorkMesh {
   std::vector<std::int8_t> ideal_valence;  ///< edges a regular mesh would give it
   std::vector<std::int32_t> valence;    ///< mesh edges at the node so far
   std::vector<Quad> quads;
+  /// Smallest distance a new quad keeps between a corner and its other edges
+  /// (a small fraction of the domain's size): below it a quad counts as a
+  /// sliver even when exactly convex.
+  double clearance = 0.0;
+
+  bool good_quad(NodeId a, NodeId b, NodeId c, NodeId d) const;
 
   NodeId add_node(const Point& p, double h, bool is_fixed, int ideal) {
     pts.push_back(p);

@@ -1,6 +1,7 @@
 #include "smooth/laplacian_smoothing.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "geometry/convex_quad.hpp"
 
@@ -41,12 +42,16 @@ struct Adjacency {
   }
 };
 
-bool quads_convex(const WorkMesh& work, const Adjacency& adj, NodeId v) {
+// Smallest clearance of the quads around v, or -1 if one is not strictly convex.
+double quads_clearance(const WorkMesh& work, const Adjacency& adj, NodeId v) {
+  double m = INFINITY;
   for (std::int32_t k = adj.quad_start[v]; k < adj.quad_start[v + 1]; ++k) {
     const Quad& q = work.quads[adj.quads[k]];
-    if (!strictly_convex(work.pts[q[0]], work.pts[q[1]], work.pts[q[2]], work.pts[q[3]])) return false;
+    const Point &a = work.pts[q[0]], &b = work.pts[q[1]], &c = work.pts[q[2]], &d = work.pts[q[3]];
+    if (!strictly_convex(a, b, c, d)) return -1.0;
+    m = std::min(m, quad_clearance(a, b, c, d));
   }
-  return true;
+  return m;
 }
 
 }  // namespace
@@ -67,12 +72,16 @@ SmoothStats smooth_laplacian(WorkMesh& work, int sweeps, double relaxation) {
         sy += work.pts[adj.nbrs[k]].y;
       }
       const Point old = work.pts[v];
+      // A move must keep the quads convex and no closer to slivers than
+      // they were (or than the mesh's clearance).
+      const double floor = std::min(work.clearance, quads_clearance(work, adj, static_cast<NodeId>(v)));
       double dx = relaxation * (sx / (e - b) - old.x);
       double dy = relaxation * (sy / (e - b) - old.y);
       bool moved = false;
       for (int attempt = 0; attempt < 3 && !moved; ++attempt, dx *= 0.5, dy *= 0.5) {
         work.pts[v] = {old.x + dx, old.y + dy};
-        moved = quads_convex(work, adj, static_cast<NodeId>(v));
+        const double after = quads_clearance(work, adj, static_cast<NodeId>(v));
+        moved = after >= 0.0 && after >= floor;
       }
       if (moved) {
         ++stats.moves;

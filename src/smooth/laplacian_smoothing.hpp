@@ -16,7 +16,8 @@ struct SmoothStats {
 /// Successive over-relaxation sweeps: each free node moves by `relaxation`
 /// times the way to the mean of its edge neighbours, in node order. A move
 /// is shortened (halved, twice) and finally dropped if any quad around the
-/// node would not stay strictly convex. Fixed nodes never move. O(nodes) per
+/// node would not stay strictly convex or would come closer to a sliver
+/// (corner near another edge) than work.clearance or than it already was. Fixed nodes never move. O(nodes) per
 /// sweep, no allocation inside the sweeps.
 SmoothStats smooth_laplacian(WorkMesh& work, int sweeps, double relaxation);
 

@@ -1,8 +1,6 @@
 #include "split/recursive_split.hpp"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "domain/planar_graph.hpp"
 #include "geometry/convex_quad.hpp"
@@ -43,7 +41,7 @@ std::vector<NodeId> place_line_nodes(WorkMesh& work, NodeId a, NodeId b, int m) 
 bool resolve_six(const Walk& walk, WorkMesh& work) {
   std::array<Point, 6> p;
   for (int i = 0; i < 6; ++i) p[i] = work.pts[walk[i]];
-  auto patch = resolve_six_node_loop(p);
+  auto patch = resolve_six_node_loop(p, work.clearance);
   if (!patch) return false;
   std::vector<NodeId> local(walk.begin(), walk.end());
   double h = 0;
@@ -55,7 +53,6 @@ bool resolve_six(const Walk& walk, WorkMesh& work) {
 
 void fallback(const Walk& walk, WorkMesh& work, SplitStats& stats) {
   ++stats.fallbacks;
-  if (std::getenv("QS_STATS")) std::fprintf(stderr, "fallback n=%zu\n", walk.size());
   if (!quadrangulate_by_triangles(walk, work))
     throw MeshingError("could not quadrangulate a loop of " + std::to_string(walk.size()) + " nodes",
                        "near " + describe(work.pts[walk[0]]));
@@ -73,7 +70,7 @@ SplitStats split_all(std::vector<Walk> loops, WorkMesh& work, const MeshOptions&
     const Walk& walk = item.walk;
     const int n = static_cast<int>(walk.size());
     if (n == 4) {
-      if (strictly_convex(work.pts[walk[0]], work.pts[walk[1]], work.pts[walk[2]], work.pts[walk[3]]))
+      if (work.good_quad(walk[0], walk[1], walk[2], walk[3]))
         work.quads.push_back({walk[0], walk[1], walk[2], walk[3]});
       else
         fallback(walk, work, stats);
@@ -100,7 +97,6 @@ SplitStats split_all(std::vector<Walk> loops, WorkMesh& work, const MeshOptions&
     stack.push_back({std::move(second), item.depth + 1});
     stack.push_back({std::move(first), item.depth + 1});
   }
-  if (std::getenv("QS_STATS")) std::fprintf(stderr, "splits %zu six %zu fallbacks %zu\n", stats.splits, stats.six_node, stats.fallbacks);
   return stats;
 }
 

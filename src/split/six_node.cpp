@@ -17,12 +17,15 @@ Point mix(std::initializer_list<std::pair<double, Point>> terms) {
   return r;
 }
 
-// Scores a candidate patch: empty if a quad is not strictly convex.
-std::optional<SixNodePatch> evaluate(const std::array<Point, 6>& p, std::vector<Point> extra, Quads quads) {
+// Scores a candidate patch: empty if a quad is not strictly convex or is a sliver.
+std::optional<SixNodePatch> evaluate(const std::array<Point, 6>& p, std::vector<Point> extra, Quads quads,
+                                     double clearance) {
   auto at = [&](int i) -> const Point& { return i < 6 ? p[i] : extra[i - 6]; };
   double worst = 2.0;
   for (const auto& q : quads) {
-    if (!strictly_convex(at(q[0]), at(q[1]), at(q[2]), at(q[3]))) return std::nullopt;
+    if (!strictly_convex(at(q[0]), at(q[1]), at(q[2]), at(q[3])) ||
+        quad_clearance(at(q[0]), at(q[1]), at(q[2]), at(q[3])) <= clearance)
+      return std::nullopt;
     worst = std::min(worst, scaled_jacobian({at(q[0]), at(q[1]), at(q[2]), at(q[3])}));
   }
   return SixNodePatch{std::move(extra), std::move(quads), worst};
@@ -46,46 +49,46 @@ SixNodePatch unrotate(SixNodePatch patch, int r) {
   return patch;
 }
 
-std::optional<SixNodePatch> one_cut(const std::array<Point, 6>& p) {
-  return evaluate(p, {}, {{0, 1, 2, 3}, {3, 4, 5, 0}});
+std::optional<SixNodePatch> one_cut(const std::array<Point, 6>& p, double eps) {
+  return evaluate(p, {}, {{0, 1, 2, 3}, {3, 4, 5, 0}}, eps);
 }
 
-std::optional<SixNodePatch> centre_node(const std::array<Point, 6>& p) {
+std::optional<SixNodePatch> centre_node(const std::array<Point, 6>& p, double eps) {
   std::optional<SixNodePatch> best;
   const Point spokes = mix({{1.0 / 3, p[0]}, {1.0 / 3, p[2]}, {1.0 / 3, p[4]}});
   Point mean{0, 0};
   for (const Point& q : p) mean = mix({{1.0, mean}, {1.0 / 6, q}});
   for (const Point& c : {spokes, mean, mix({{0.5, spokes}, {0.5, mean}})})
-    keep_best(best, evaluate(p, {c}, {{0, 1, 2, 6}, {2, 3, 4, 6}, {4, 5, 0, 6}}));
+    keep_best(best, evaluate(p, {c}, {{0, 1, 2, 6}, {2, 3, 4, 6}, {4, 5, 0, 6}}, eps));
   return best;
 }
 
 // Nodes 0-1-2-3 form the long side; interior nodes a (above 1) and b (above
 // 2) at their harmonic positions (a = mean of 1, 5, b; b = mean of 2, 4, a).
-std::optional<SixNodePatch> two_nodes(const std::array<Point, 6>& p) {
+std::optional<SixNodePatch> two_nodes(const std::array<Point, 6>& p, double eps) {
   const Point a = mix({{3.0 / 8, p[1]}, {3.0 / 8, p[5]}, {1.0 / 8, p[2]}, {1.0 / 8, p[4]}});
   const Point b = mix({{3.0 / 8, p[2]}, {3.0 / 8, p[4]}, {1.0 / 8, p[1]}, {1.0 / 8, p[5]}});
-  return evaluate(p, {a, b}, {{0, 1, 6, 5}, {1, 2, 7, 6}, {2, 3, 4, 7}, {6, 7, 4, 5}});
+  return evaluate(p, {a, b}, {{0, 1, 6, 5}, {1, 2, 7, 6}, {2, 3, 4, 7}, {6, 7, 4, 5}}, eps);
 }
 
 // A cut from node 5 to node 2 with two nodes on it, each half a 6-node loop
 // solved by the patterns above (the 4-1-1 case).
-std::optional<SixNodePatch> split_through(const std::array<Point, 6>& p);
+std::optional<SixNodePatch> split_through(const std::array<Point, 6>& p, double eps);
 
-std::optional<SixNodePatch> best_simple(const std::array<Point, 6>& p) {
+std::optional<SixNodePatch> best_simple(const std::array<Point, 6>& p, double eps) {
   std::optional<SixNodePatch> best;
   for (int r = 0; r < 6; ++r) {
     const auto q = rotated(p, r);
     if (r < 3)
-      if (auto c = one_cut(q)) keep_best(best, unrotate(*c, r));
+      if (auto c = one_cut(q, eps)) keep_best(best, unrotate(*c, r));
     if (r < 2)
-      if (auto c = centre_node(q)) keep_best(best, unrotate(*c, r));
-    if (auto c = two_nodes(q)) keep_best(best, unrotate(*c, r));
+      if (auto c = centre_node(q, eps)) keep_best(best, unrotate(*c, r));
+    if (auto c = two_nodes(q, eps)) keep_best(best, unrotate(*c, r));
   }
   return best;
 }
 
-std::optional<SixNodePatch> split_through(const std::array<Point, 6>& p) {
+std::optional<SixNodePatch> split_through(const std::array<Point, 6>& p, double eps) {
   const Point r1 = mix({{2.0 / 3, p[5]}, {1.0 / 3, p[2]}});
   const Point r2 = mix({{1.0 / 3, p[5]}, {2.0 / 3, p[2]}});
   // Left half: 0, 1, 2, r2, r1, 5; right half: 2, 3, 4, 5, r1, r2.
@@ -97,8 +100,8 @@ std::optional<SixNodePatch> split_through(const std::array<Point, 6>& p) {
     lp[i] = pt(left[i]);
     rp[i] = pt(right[i]);
   }
-  auto l = best_simple(lp);
-  auto r = best_simple(rp);
+  auto l = best_simple(lp, eps);
+  auto r = best_simple(rp, eps);
   if (!l || !r) return std::nullopt;
   std::vector<Point> extra{r1, r2};
   Quads quads;
@@ -112,16 +115,17 @@ std::optional<SixNodePatch> split_through(const std::array<Point, 6>& p) {
   };
   append(*l, left);
   append(*r, right);
-  return evaluate(p, std::move(extra), std::move(quads));
+  return evaluate(p, std::move(extra), std::move(quads), eps);
 }
 
 }  // namespace
 
-std::optional<SixNodePatch> resolve_six_node_loop(const std::array<Point, 6>& p) {
-  std::optional<SixNodePatch> best = best_simple(p);
+std::optional<SixNodePatch> resolve_six_node_loop(const std::array<Point, 6>& p, double clearance) {
+  const double eps = clearance;
+  std::optional<SixNodePatch> best = best_simple(p, eps);
   if (best && best->min_quality > 0.3) return best;
   for (int r = 0; r < 6; ++r)
-    if (auto c = split_through(rotated(p, r))) keep_best(best, unrotate(*c, r));
+    if (auto c = split_through(rotated(p, r), eps)) keep_best(best, unrotate(*c, r));
   return best;
 }
 

@@ -22,7 +22,8 @@ struct SixNodePatch {
 /// 1-1-1-1-1-1), a centre node joined to every other node (2-2-2, 2-2-1-1),
 /// two interior nodes along a long side (3-1-1-1, 3-2-1), and a cut from a
 /// node to its opposite with two nodes on it into two such loops (4-1-1).
-/// Empty if no pattern gives strictly convex quads.
-std::optional<SixNodePatch> resolve_six_node_loop(const std::array<Point, 6>& p);
+/// Empty if no pattern gives strictly convex quads whose corners keep at
+/// least `clearance` from their other edges.
+std::optional<SixNodePatch> resolve_six_node_loop(const std::array<Point, 6>& p, double clearance);
 
 }  // namespace quadsplit::detail

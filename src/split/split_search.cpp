@@ -21,16 +21,15 @@ constexpr double kTwoPi = 2 * kPi;
 // and the smallest distance, relative to its length, at which it may pass a
 // node: below these the cut is numerically on the boundary (e.g. along a
 // straight run of nodes whose rounded positions are not exactly collinear).
-constexpr double kMinCutAngle = 1e-6;
+constexpr double kMinCutAngle = 1e-2;
 constexpr double kMinClearance = 1e-9;
+// A half thinner than this fraction of the cut's length squared is a sliver
+// along the cut (e.g. between two nearly coincident lines).
+constexpr double kMinHalfArea = 1e-3;
+constexpr double kMinCutAngleRelaxed = 1e-6;
+constexpr double kMinHalfAreaRelaxed = 1e-9;
 
-double distance_to_segment(const Point& q, const Point& a, const Point& b) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  const double len2 = dx * dx + dy * dy;
-  double t = len2 > 0 ? ((q.x - a.x) * dx + (q.y - a.y) * dy) / len2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return std::hypot(q.x - (a.x + t * dx), q.y - (a.y + t * dy));
-}
+
 
 double wrap_positive(double t) {
   while (t < 0) t += kTwoPi;
@@ -89,8 +88,11 @@ class SplitSearch {
     // First the best few by cost; if none of them is valid, all of them;
     // last, cuts that cut off a single corner (a 3-node half needs three
     // nodes on a short line: a dense, badly shaped 4-1-1 patch).
-    for (int pass = 0; pass < 3; ++pass) {
-      allow_corner_cuts_ = pass == 2;
+    // Last of all, thin cuts (small angles, thin halves) rather than the fallback.
+    for (int pass = 0; pass < 4; ++pass) {
+      allow_corner_cuts_ = pass >= 2;
+      min_angle_ = pass == 3 ? kMinCutAngleRelaxed : kMinCutAngle;
+      min_half_area_ = pass == 3 ? kMinHalfAreaRelaxed : kMinHalfArea;
       const std::size_t keep = pass == 0 ? 32 : std::size_t{1} << 30;
       std::vector<Scored> cands = best_candidates(keep);
       std::sort(cands.begin(), cands.end());
@@ -118,10 +120,11 @@ class SplitSearch {
     // The cut must leave both ends into the region, clear of the edges
     // there (a near-zero angle means it runs along the boundary).
     const double alpha1 = wrap_positive(d - g_.dir_next[a]);
-    if (!(alpha1 > kMinCutAngle && alpha1 < g_.theta[a] - kMinCutAngle)) return INFINITY;
+    if (!(alpha1 > min_angle_ && alpha1 < g_.theta[a] - min_angle_)) return INFINITY;
     const double alpha3 = wrap_positive(d + kPi - g_.dir_next[b]);
-    if (!(alpha3 > kMinCutAngle && alpha3 < g_.theta[b] - kMinCutAngle)) return INFINITY;
+    if (!(alpha3 > min_angle_ && alpha3 < g_.theta[b] - min_angle_)) return INFINITY;
     const double len = std::hypot(pb.x - pa.x, pb.y - pa.y);
+    if (std::min(a1, a2) < 2.0 * min_half_area_ * len * len) return INFINITY;  // a1, a2 are doubled areas
     double f = w_.area * area_balance_term(a1, a2) + w_.length * length_term(len, diagonal_);
     f += w_.angle * angle_term(alpha1, g_.theta[a] - alpha1, alpha3, g_.theta[b] - alpha3);
     const NodeId na = walk_[a], nb = walk_[b];
@@ -166,7 +169,7 @@ class SplitSearch {
     const Point& pa = g_.p[a];
     const Point& pb = g_.p[b];
     const NodeId na = walk_[a], nb = walk_[b];
-    const double clearance = kMinClearance * std::hypot(pb.x - pa.x, pb.y - pa.y);
+    const double clearance = std::max(kMinClearance * std::hypot(pb.x - pa.x, pb.y - pa.y), work_.clearance);
     bool ok = true;
     auto test_edge = [&](int k) {
       const int l = (k + 1) % n_;
@@ -224,8 +227,10 @@ class SplitSearch {
       const double u = static_cast<double>(t) / (m + 1);  // uniform: close enough to judge
       pts.push_back({s.x + (e.x - s.x) * u, s.y + (e.y - s.y) * u});
     }
-    if (size == 4) return strictly_convex(pts[0], pts[1], pts[2], pts[3]);
-    return resolve_six_node_loop({pts[0], pts[1], pts[2], pts[3], pts[4], pts[5]}).has_value();
+    if (size == 4)
+      return strictly_convex(pts[0], pts[1], pts[2], pts[3]) &&
+             quad_clearance(pts[0], pts[1], pts[2], pts[3]) > work_.clearance;
+    return resolve_six_node_loop({pts[0], pts[1], pts[2], pts[3], pts[4], pts[5]}, work_.clearance).has_value();
   }
 
   std::optional<int> validate(int a, int b) {
@@ -247,6 +252,8 @@ class SplitSearch {
   int n_;
   std::optional<SegmentGrid> grid_;
   bool allow_corner_cuts_ = false;
+  double min_angle_ = kMinCutAngle;
+  double min_half_area_ = kMinHalfArea;
 };
 
 }  // namespace

@@ -10,6 +10,10 @@
 namespace quadsplit::detail {
 namespace {
 
+// Ears flatter than this (twice their area over their longest side squared)
+// are avoided: their collars and centroids round badly.
+constexpr double kFlatEar = 1e-6;
+
 struct Triangle {
   std::array<NodeId, 3> v;     // counter-clockwise
   std::array<int, 3> side;     // side k joins v[k], v[k+1]: -1 loop edge, else diagonal id
@@ -97,6 +101,8 @@ class EarClipper {
     return true;
   }
 
+  // The fattest ear (small loops) or the first ear that is not nearly flat
+  // (large loops); a nearly flat ear only if there is nothing else.
   int find_ear(int cursor) const {
     int best = -1;
     double best_shape = -1.0;
@@ -104,8 +110,8 @@ class EarClipper {
     const bool exhaustive = alive_ <= 64;
     for (int step = 0; step < alive_; ++step, i = nxt_[i]) {
       if (!is_ear(i)) continue;
-      if (!exhaustive) return i;
       const double s = shape(prv_[i], i, nxt_[i]);
+      if (!exhaustive && s > kFlatEar) return i;
       if (s > best_shape) {
         best_shape = s;
         best = i;

@@ -1,0 +1,1 @@
+target_sources(quadsplit PRIVATE work_mesh.cpp)
