@@ -4,12 +4,15 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps test-deps build demo test bench clean
+.PHONY: all deps demo-deps test-deps build demo test bench clean
 
 all: build
 
 deps:
 	@scripts/install-deps.sh build
+
+demo-deps:
+	@scripts/install-deps.sh demo
 
 test-deps:
 	@scripts/install-deps.sh test
@@ -20,7 +23,7 @@ $(BUILD)/CMakeCache.txt:
 build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
-demo: build
+demo: demo-deps build
 	@scripts/demo.sh $(BUILD)
 
 test: test-deps build

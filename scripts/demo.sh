@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# make demo: mesh a bundled example and write the mesh, a picture and a quality summary.
+set -euo pipefail
+build=${1:-build}
+root=$(cd "$(dirname "$0")/.." && pwd)
+out=$root/out
+mkdir -p "$out"
+example=$root/examples/plate_two_holes.poly
+"$root/$build/quadsplit" mesh "$example" -o "$out/demo.msh" --report "$out/demo_report.json"
+"$root/$build/quadsplit" mesh "$example" -o "$out/demo.svg"
+"$root/$build/quadsplit" mesh "$example" -o "$out/demo.vtu"
+if command -v rsvg-convert >/dev/null 2>&1; then
+  rsvg-convert -w 1000 "$out/demo.svg" -o "$out/demo.png"
+fi
+echo
+echo "quality summary ($out/demo_report.json):"
+cat "$out/demo_report.json"
+echo
+echo "wrote: $(cd "$out" && ls demo.* | tr '\n' ' ')in $out"
