@@ -23,3 +23,5 @@ add_test(NAME cli_mesh COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/
 set_tests_properties(cli_mesh PROPERTIES SKIP_RETURN_CODE 77)
 quadsplit_test(test_end_to_end test_end_to_end.cpp)
 quadsplit_test(test_property test_property.cpp support/domain_generator.cpp)
+quadsplit_test(test_predicates test_predicates.cpp)
+quadsplit_test(test_split_cost test_split_cost.cpp)
