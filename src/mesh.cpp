@@ -9,6 +9,7 @@
 #include "quadsplit/check.hpp"
 #include "quadsplit/errors.hpp"
 #include "smooth/laplacian_smoothing.hpp"
+#include "smooth/quality_optimization.hpp"
 #include "split/recursive_split.hpp"
 
 namespace quadsplit {
@@ -67,6 +68,7 @@ QuadMesh mesh(const Domain& domain, const MeshOptions& options) {
   const double mesh_s = seconds_since(t0);
   const auto t1 = Clock::now();
   detail::smooth_laplacian(work, options.smooth_sweeps, options.relaxation);
+  if (options.smooth_sweeps > 0) detail::optimize_worst_quality(work, 3);
   QuadMesh out = to_quad_mesh(work, prep, domain);
   out.times.mesh = mesh_s;
   out.times.smooth = seconds_since(t1);

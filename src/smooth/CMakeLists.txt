@@ -1,1 +1,1 @@
-target_sources(quadsplit PRIVATE laplacian_smoothing.cpp)
+target_sources(quadsplit PRIVATE quad_adjacency.cpp laplacian_smoothing.cpp quality_optimization.cpp)

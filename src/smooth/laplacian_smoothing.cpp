@@ -4,46 +4,13 @@
 #include <cmath>
 
 #include "geometry/convex_quad.hpp"
+#include "smooth/quad_adjacency.hpp"
 
 namespace quadsplit::detail {
 namespace {
 
-// Compressed node -> incident quads and node -> edge neighbours.
-struct Adjacency {
-  std::vector<std::int32_t> quad_start, quads;
-  std::vector<std::int32_t> nbr_start, nbrs;
-
-  explicit Adjacency(const WorkMesh& work) {
-    const std::size_t nv = work.size();
-    quad_start.assign(nv + 1, 0);
-    for (const Quad& q : work.quads)
-      for (NodeId v : q) ++quad_start[v + 1];
-    for (std::size_t v = 0; v < nv; ++v) quad_start[v + 1] += quad_start[v];
-    quads.resize(quad_start[nv]);
-    std::vector<std::int32_t> fill(quad_start.begin(), quad_start.end() - 1);
-    for (std::size_t k = 0; k < work.quads.size(); ++k)
-      for (NodeId v : work.quads[k]) quads[fill[v]++] = static_cast<std::int32_t>(k);
-    // Neighbours: the two quad neighbours of v in each incident quad, deduplicated.
-    nbr_start.assign(nv + 1, 0);
-    std::vector<std::int32_t> tmp;
-    for (std::size_t v = 0; v < nv; ++v) {
-      tmp.clear();
-      for (std::int32_t k = quad_start[v]; k < quad_start[v + 1]; ++k) {
-        const Quad& q = work.quads[quads[k]];
-        const int i = static_cast<int>(std::find(q.begin(), q.end(), static_cast<NodeId>(v)) - q.begin());
-        tmp.push_back(q[(i + 1) % 4]);
-        tmp.push_back(q[(i + 3) % 4]);
-      }
-      std::sort(tmp.begin(), tmp.end());
-      tmp.erase(std::unique(tmp.begin(), tmp.end()), tmp.end());
-      nbrs.insert(nbrs.end(), tmp.begin(), tmp.end());
-      nbr_start[v + 1] = static_cast<std::int32_t>(nbrs.size());
-    }
-  }
-};
-
 // Smallest clearance of the quads around v, or -1 if one is not strictly convex.
-double quads_clearance(const WorkMesh& work, const Adjacency& adj, NodeId v) {
+double quads_clearance(const WorkMesh& work, const QuadAdjacency& adj, NodeId v) {
   double m = INFINITY;
   for (std::int32_t k = adj.quad_start[v]; k < adj.quad_start[v + 1]; ++k) {
     const Quad& q = work.quads[adj.quads[k]];
@@ -59,7 +26,7 @@ double quads_clearance(const WorkMesh& work, const Adjacency& adj, NodeId v) {
 SmoothStats smooth_laplacian(WorkMesh& work, int sweeps, double relaxation) {
   SmoothStats stats;
   if (sweeps <= 0 || work.quads.empty()) return stats;
-  const Adjacency adj(work);
+  const QuadAdjacency adj(work);
   const std::size_t nv = work.size();
   for (int s = 0; s < sweeps; ++s) {
     for (std::size_t v = 0; v < nv; ++v) {
