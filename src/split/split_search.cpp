@@ -107,8 +107,8 @@ class SplitSearch {
  private:
   // Cost of joining occurrences a < b, or infinity when the line cannot
   // leave both ends into the region (by the rounded angles; exact tests
-  // come in validate).
-  double cost(int a, int b) const {
+  // come in validate) or when its cheap terms alone reach `bound`.
+  double cost(int a, int b, double bound) const {
     if (walk_[a] == walk_[b]) return INFINITY;
     if (!allow_corner_cuts_ && (b - a == 2 || n_ - (b - a) == 2)) return INFINITY;
     const double a1 = g_.half_area2(a, b);
@@ -116,6 +116,13 @@ class SplitSearch {
     if (!(a1 > 0.0) || !(a2 > 0.0)) return INFINITY;
     const Point& pa = g_.p[a];
     const Point& pb = g_.p[b];
+    const double len = std::hypot(pb.x - pa.x, pb.y - pa.y);
+    if (std::min(a1, a2) < 2.0 * min_half_area_ * len * len) return INFINITY;  // a1, a2 are doubled areas
+    const NodeId na = walk_[a], nb = walk_[b];
+    double f = w_.area * area_balance_term(a1, a2) + w_.length * length_term(len, diagonal_) +
+               w_.structure * structure_term(work_.valence[na], work_.ideal_valence[na], work_.valence[nb],
+                                             work_.ideal_valence[nb]);
+    if (f >= bound) return INFINITY;  // the angle term only adds
     const double d = std::atan2(pb.y - pa.y, pb.x - pa.x);
     // The cut must leave both ends into the region, clear of the edges
     // there (a near-zero angle means it runs along the boundary).
@@ -123,13 +130,7 @@ class SplitSearch {
     if (!(alpha1 > min_angle_ && alpha1 < g_.theta[a] - min_angle_)) return INFINITY;
     const double alpha3 = wrap_positive(d + kPi - g_.dir_next[b]);
     if (!(alpha3 > min_angle_ && alpha3 < g_.theta[b] - min_angle_)) return INFINITY;
-    const double len = std::hypot(pb.x - pa.x, pb.y - pa.y);
-    if (std::min(a1, a2) < 2.0 * min_half_area_ * len * len) return INFINITY;  // a1, a2 are doubled areas
-    double f = w_.area * area_balance_term(a1, a2) + w_.length * length_term(len, diagonal_);
     f += w_.angle * angle_term(alpha1, g_.theta[a] - alpha1, alpha3, g_.theta[b] - alpha3);
-    const NodeId na = walk_[a], nb = walk_[b];
-    f += w_.structure * structure_term(work_.valence[na], work_.ideal_valence[na], work_.valence[nb],
-                                       work_.ideal_valence[nb]);
     if (w_.node_error > 0.0) {
       const double want = edges_on_line(len, work_.spacing[na], work_.spacing[nb]) - 1.0;
       const int m = nodes_on_split(work_, na, nb, a, b, n_);
@@ -145,7 +146,8 @@ class SplitSearch {
     for (int a = 0; a < n_; a += stride) {
       for (int b = a + 2; b < n_; b += (b - a < 2 * stride ? 1 : stride)) {
         if (a == 0 && b == n_ - 1) continue;
-        const double c = cost(a, b);
+        const bool bounded = keep <= (std::size_t{1} << 20) && heap.size() == keep;
+        const double c = cost(a, b, bounded ? heap.top().cost : INFINITY);
         if (!std::isfinite(c)) continue;
         const Scored s{c, a, b};
         if (keep > (std::size_t{1} << 20)) {
