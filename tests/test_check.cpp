@@ -49,7 +49,9 @@ Domain grid_domain(int nx, int ny) {
   const QuadMesh mesh = grid_mesh(nx, ny);
   Loop loop;
   for (std::int32_t i : grid_boundary(nx, ny)) loop.nodes.push_back(mesh.nodes[i]);
-  return Domain{{loop}, {}, {}, {}};
+  Domain domain;
+  domain.loops.push_back(loop);
+  return domain;
 }
 
 std::int32_t center_of_2x2() { return grid_node(2, 1, 1); }

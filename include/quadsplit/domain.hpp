@@ -30,6 +30,17 @@ struct Leader {
   std::vector<int> edge_tags;  ///< one per edge; empty means all 0
 };
 
+/// A point where mesh edges should be about `size` long; the wanted length
+/// grows linearly with the distance d from it: size + (growth - 1) * d.
+/// Nodes that the mesher places inside the domain (on splitting lines and
+/// hole bridges) follow the smallest wanted length of all sources and of the
+/// boundary spacing at the line's ends.
+struct SizeSource {
+  Point at;
+  double size = 0.0;
+  double growth = 1.2;
+};
+
 /// A meshing domain. Nesting decides what each loop bounds: a loop inside an
 /// odd number of other loops is a hole. Nodes are identified by exact
 /// coordinates, so a leader touches a loop where it shares a node with it.
@@ -38,6 +49,8 @@ struct Domain {
   std::vector<Leader> leaders;
   /// Optional points inside holes; each must lie in a hole, else it is an error.
   std::vector<Point> hole_points;
+  /// Optional local size controls for the interior (see SizeSource).
+  std::vector<SizeSource> size_sources;
   /// Optional names for edge tags (tag -> name), passed to the outputs.
   std::map<int, std::string> tag_names;
 };

@@ -1,1 +1,1 @@
-target_sources(quadsplit PRIVATE work_mesh.cpp)
+target_sources(quadsplit PRIVATE work_mesh.cpp line_nodes.cpp)

@@ -28,6 +28,8 @@ struct WorkMesh {
   /// (a small fraction of the domain's size): below it a quad counts as a
   /// sliver even when exactly convex.
   double clearance = 0.0;
+  /// The domain's size sources (wanted edge lengths inside the domain).
+  std::vector<SizeSource> size_sources;
 
   bool good_quad(NodeId a, NodeId b, NodeId c, NodeId d) const;
 

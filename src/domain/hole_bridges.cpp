@@ -11,7 +11,7 @@
 #include <numeric>
 
 #include "domain/planar_graph.hpp"
-#include "geometry/line_spacing.hpp"
+#include "core/line_nodes.hpp"
 #include "geometry/predicates.hpp"
 #include "geometry/segment_grid.hpp"
 #include "geometry/wedge.hpp"
@@ -85,16 +85,15 @@ class BridgeBuilder {
 
   /// Adds the chosen bridges, with their nodes, to the graph.
   void commit() {
+    std::vector<double> fractions, sizes;
     for (const auto& [a, b] : bridges_) {
       const Point pa = work_.pts[a], pb = work_.pts[b];  // copies: add_node may reallocate
-      const double len = std::hypot(pb.x - pa.x, pb.y - pa.y);
-      const double ha = work_.spacing[a], hb = work_.spacing[b];
-      const int k = std::clamp(static_cast<int>(std::lround(edges_on_line(len, ha, hb))), 1, 1 << 20);
+      const int k = std::clamp(static_cast<int>(std::lround(wanted_edges(work_, a, b))), 1, 1 << 20);
+      line_node_fractions(work_, a, b, k, fractions, sizes);
       NodeId prev = a;
-      for (int t = 1; t < k; ++t) {
-        const double s = node_offset(t, k, len, ha, hb) / len;
-        const double h = ha + (hb - ha) * s;
-        const NodeId v = work_.add_node({pa.x + (pb.x - pa.x) * s, pa.y + (pb.y - pa.y) * s}, h, false, 4);
+      for (int t = 0; t + 1 < k; ++t) {
+        const double s = fractions[t];
+        const NodeId v = work_.add_node({pa.x + (pb.x - pa.x) * s, pa.y + (pb.y - pa.y) * s}, sizes[t], false, 4);
         work_.valence[v] = 2;
         g_.edges.push_back({prev, v, 0, EdgeKind::Bridge, -1});
         prev = v;

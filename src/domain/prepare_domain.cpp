@@ -29,6 +29,14 @@ int ideal_elements(double theta) {
 }  // namespace
 
 PreparedDomain prepare_domain(const Domain& domain, WorkMesh& work) {
+  for (std::size_t k = 0; k < domain.size_sources.size(); ++k) {
+    const SizeSource& s = domain.size_sources[k];
+    const std::string where = "size source " + std::to_string(k + 1);
+    if (!std::isfinite(s.at.x) || !std::isfinite(s.at.y)) throw InputError("position is not finite", where);
+    if (!(s.size > 0.0) || !std::isfinite(s.size)) throw InputError("size must be a finite number > 0", where);
+    if (!(s.growth >= 1.0) || !std::isfinite(s.growth)) throw InputError("growth must be a finite number >= 1", where);
+  }
+  work.size_sources = domain.size_sources;
   PlanarGraph g = build_planar_graph(domain, work);
   FaceWalks fw = trace_face_walks(g, work);
   FaceClasses fc = classify_faces(g, work, fw, domain.hole_points);

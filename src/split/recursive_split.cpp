@@ -4,7 +4,7 @@
 
 #include "domain/planar_graph.hpp"
 #include "geometry/convex_quad.hpp"
-#include "geometry/line_spacing.hpp"
+#include "core/line_nodes.hpp"
 #include "quadsplit/errors.hpp"
 #include "split/six_node.hpp"
 #include "split/split_search.hpp"
@@ -23,13 +23,13 @@ struct Pending {
 // Nodes of the line from a to b, in order from a.
 std::vector<NodeId> place_line_nodes(WorkMesh& work, NodeId a, NodeId b, int m) {
   const Point pa = work.pts[a], pb = work.pts[b];
-  const double len = std::hypot(pb.x - pa.x, pb.y - pa.y);
-  const double ha = work.spacing[a], hb = work.spacing[b];
+  std::vector<double> fractions, sizes;
+  line_node_fractions(work, a, b, m + 1, fractions, sizes);
   std::vector<NodeId> line;
   line.reserve(m);
-  for (int t = 1; t <= m; ++t) {
-    const double s = len > 0 ? node_offset(t, m + 1, len, ha, hb) / len : 0.5;
-    const NodeId v = work.add_node({pa.x + (pb.x - pa.x) * s, pa.y + (pb.y - pa.y) * s}, ha + (hb - ha) * s, false, 4);
+  for (int t = 0; t < m; ++t) {
+    const double s = fractions[t];
+    const NodeId v = work.add_node({pa.x + (pb.x - pa.x) * s, pa.y + (pb.y - pa.y) * s}, sizes[t], false, 4);
     work.valence[v] = 2;
     line.push_back(v);
   }

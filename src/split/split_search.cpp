@@ -5,7 +5,7 @@
 #include <queue>
 
 #include "geometry/convex_quad.hpp"
-#include "geometry/line_spacing.hpp"
+#include "core/line_nodes.hpp"
 #include "geometry/predicates.hpp"
 #include "geometry/segment_grid.hpp"
 #include "geometry/wedge.hpp"
@@ -132,7 +132,7 @@ class SplitSearch {
     if (!(alpha3 > min_angle_ && alpha3 < g_.theta[b] - min_angle_)) return INFINITY;
     f += w_.angle * angle_term(alpha1, g_.theta[a] - alpha1, alpha3, g_.theta[b] - alpha3);
     if (w_.node_error > 0.0) {
-      const double want = edges_on_line(len, work_.spacing[na], work_.spacing[nb]) - 1.0;
+      const double want = wanted_edges(work_, na, nb) - 1.0;
       const int m = nodes_on_split(work_, na, nb, a, b, n_);
       f += w_.node_error * std::fabs(m - want) / std::max(1.0, want);
     }
@@ -261,10 +261,7 @@ class SplitSearch {
 }  // namespace
 
 int nodes_on_split(const WorkMesh& work, NodeId na, NodeId nb, int a, int b, int n) {
-  const Point& pa = work.pts[na];
-  const Point& pb = work.pts[nb];
-  const double len = std::hypot(pb.x - pa.x, pb.y - pa.y);
-  const double want = std::min(edges_on_line(len, work.spacing[na], work.spacing[nb]) - 1.0, 1.0e6);
+  const double want = std::min(wanted_edges(work, na, nb) - 1.0, 1.0e6);
   const int k1 = b - a + 1;
   const int k2 = n - (b - a) + 1;
   const int parity = k1 % 2;
