@@ -1,11 +1,15 @@
-// Mesh writers: golden files for the two-quad mesh, number round-trip, the
-// SVG stroke threshold, format selection and atomic file writing.
+// Mesh writers: golden files for the two-quad mesh in every text and binary
+// format, number round-trip, the SVG stroke threshold, Abaqus set names and
+// element types, the PNG header, format selection and atomic file writing.
 // Set QUADSPLIT_REGENERATE_GOLDEN=1 to rewrite tests/data/golden/*.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 
 #include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -65,6 +69,97 @@ void expect_golden(const std::string& actual, const std::string& name) {
 TEST(writer_golden, msh41) { expect_golden(written(write_msh41, samples::two_quad_mesh()), "two_quads.msh"); }
 TEST(writer_golden, vtu) { expect_golden(written(write_vtu, samples::two_quad_mesh()), "two_quads.vtu"); }
 TEST(writer_golden, svg) { expect_golden(written(write_svg, samples::two_quad_mesh()), "two_quads.svg"); }
+TEST(writer_golden, msh41_binary) {
+  expect_golden(written(write_msh41_binary, samples::two_quad_mesh()), "two_quads_binary.msh");
+}
+TEST(writer_golden, msh22) { expect_golden(written(write_msh22, samples::two_quad_mesh()), "two_quads_22.msh"); }
+TEST(writer_golden, vtk_legacy) {
+  expect_golden(written(write_vtk_legacy, samples::two_quad_mesh()), "two_quads.vtk");
+}
+TEST(writer_golden, abaqus) {
+  expect_golden(written([](const QuadMesh& m, std::ostream& o) { write_abaqus(m, o); }, samples::two_quad_mesh()),
+                "two_quads.inp");
+}
+
+std::string abaqus(const QuadMesh& mesh, AbaqusElement element = AbaqusElement::CPS4) {
+  std::ostringstream out;
+  write_abaqus(mesh, out, element);
+  return out.str();
+}
+
+TEST(writer_abaqus, element_type_and_coordinates_per_element) {
+  const QuadMesh m = samples::two_quad_mesh();
+  EXPECT_NE(abaqus(m).find("*ELEMENT, TYPE=CPS4, ELSET=DOMAIN\n1, 1, 2, 5, 4\n"), std::string::npos);
+  EXPECT_NE(abaqus(m, AbaqusElement::CPE4).find("*ELEMENT, TYPE=CPE4, ELSET=DOMAIN\n"), std::string::npos);
+  EXPECT_NE(abaqus(m, AbaqusElement::CAX4).find("*ELEMENT, TYPE=CAX4, ELSET=DOMAIN\n"), std::string::npos);
+  const std::string shell = abaqus(m, AbaqusElement::S4R);
+  EXPECT_NE(shell.find("*ELEMENT, TYPE=S4R, ELSET=DOMAIN\n"), std::string::npos);
+  EXPECT_NE(shell.find("*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n"), std::string::npos);  // shells get z
+  EXPECT_NE(abaqus(m).find("*NODE\n1, 0, 0\n2, 1, 0\n"), std::string::npos);
+}
+
+TEST(writer_abaqus, set_names_are_made_safe_and_unique) {
+  QuadMesh m = samples::two_quad_mesh();
+  m.boundary_edges[2].tag = -2;  // right side
+  m.boundary_edges[5].tag = 9;   // left side
+  m.leader_edges[0].tag = 3;     // same tag as the wall boundary
+  m.tag_names = {{3, "inlet wall (1)"}, {9, "2nd"}, {-2, "domain"}};
+  const std::string text = abaqus(m);
+  EXPECT_NE(text.find("*NSET, NSET=INLET_WALL__1_\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("*SURFACE, TYPE=ELEMENT, NAME=INLET_WALL__1_\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("*NSET, NSET=T_2ND\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("*NSET, NSET=DOMAIN_2\n"), std::string::npos) << text;  // DOMAIN is the element set
+  EXPECT_NE(text.find("*NSET, NSET=INLET_WALL__1__2\n2, 5\n"), std::string::npos) << text;  // the leader
+  m.tag_names.clear();
+  const std::string unnamed = abaqus(m);
+  EXPECT_NE(unnamed.find("*NSET, NSET=BOUNDARY_M2\n"), std::string::npos) << unnamed;
+  EXPECT_NE(unnamed.find("*NSET, NSET=LEADER_3\n"), std::string::npos) << unnamed;
+  const std::string long_name(200, 'a');
+  m.tag_names = {{3, long_name}};
+  const std::string cut = abaqus(m);
+  EXPECT_NE(cut.find("*NSET, NSET=" + std::string(72, 'A') + "\n"), std::string::npos);
+}
+
+TEST(writer_abaqus, sixteen_ids_per_line_at_most) {
+  const std::string text = abaqus(samples::warped_grid_mesh(40, 2));
+  const auto start = text.find("*NSET, NSET=BOTTOM\n");
+  ASSERT_NE(start, std::string::npos);
+  std::istringstream in(text.substr(start));
+  std::string line;
+  std::getline(in, line);
+  std::getline(in, line);
+  EXPECT_EQ(line, "1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16");
+  std::getline(in, line);
+  EXPECT_EQ(line, "17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32");
+  std::getline(in, line);
+  EXPECT_EQ(line, "33, 34, 35, 36, 37, 38, 39, 40, 41");
+}
+
+TEST(writer_png, header_and_size) {
+  std::ostringstream out;
+  write_png(samples::warped_grid_mesh(20, 10), out);
+  const std::string png = out.str();
+  ASSERT_GT(png.size(), 24u);
+  EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  EXPECT_EQ(png.substr(12, 4), "IHDR");
+  const auto be32 = [&](std::size_t at) {
+    return (std::uint32_t{static_cast<unsigned char>(png[at])} << 24) |
+           (std::uint32_t{static_cast<unsigned char>(png[at + 1])} << 16) |
+           (std::uint32_t{static_cast<unsigned char>(png[at + 2])} << 8) | static_cast<unsigned char>(png[at + 3]);
+  };
+  // The SVG's layout at 1.5 pixels per unit: 800 units across the plot plus margins and legend.
+  EXPECT_EQ(be32(16), static_cast<std::uint32_t>(std::ceil(1.5 * 950)));
+  EXPECT_GT(be32(20), 300u);
+}
+
+TEST(writer_msh41_binary, header_declares_the_byte_order) {
+  const std::string text = written(write_msh41_binary, samples::two_quad_mesh());
+  ASSERT_EQ(text.substr(0, 20), std::string("$MeshFormat\n4.1 1 8\n"));
+  std::int32_t one = 0;
+  std::memcpy(&one, text.data() + 20, 4);
+  EXPECT_EQ(one, 1);
+  EXPECT_EQ(text.substr(24, 16), "\n$EndMeshFormat\n");
+}
 
 TEST(writer_msh, coordinates_read_back_exactly) {
   QuadMesh m = samples::two_quad_mesh();
@@ -92,6 +187,11 @@ TEST(writer_any, empty_mesh_is_written_in_every_format) {
   EXPECT_NE(written(write_msh41, empty).find("$Nodes\n0 0 0 0\n$EndNodes"), std::string::npos);
   EXPECT_NE(written(write_vtu, empty).find("NumberOfPoints=\"0\" NumberOfCells=\"0\""), std::string::npos);
   EXPECT_NE(written(write_svg, empty).find("0 quads, 0 nodes"), std::string::npos);
+  EXPECT_NE(written(write_msh22, empty).find("$Nodes\n0\n$EndNodes\n$Elements\n0\n"), std::string::npos);
+  EXPECT_NE(written(write_msh41_binary, empty).find("$EndElements"), std::string::npos);
+  EXPECT_NE(written(write_vtk_legacy, empty).find("POINTS 0 double\nCELLS 0 0\n"), std::string::npos);
+  EXPECT_NE(abaqus(empty).find("*ELEMENT, TYPE=CPS4, ELSET=DOMAIN\n"), std::string::npos);
+  EXPECT_EQ(written(write_png, empty).substr(1, 3), "PNG");
 }
 
 TEST(writer_any, failing_stream_throws_output_error) {
@@ -100,6 +200,11 @@ TEST(writer_any, failing_stream_throws_output_error) {
   EXPECT_THROW(write_msh41(samples::two_quad_mesh(), broken), OutputError);
   EXPECT_THROW(write_vtu(samples::two_quad_mesh(), broken), OutputError);
   EXPECT_THROW(write_svg(samples::two_quad_mesh(), broken), OutputError);
+  EXPECT_THROW(write_msh41_binary(samples::two_quad_mesh(), broken), OutputError);
+  EXPECT_THROW(write_msh22(samples::two_quad_mesh(), broken), OutputError);
+  EXPECT_THROW(write_vtk_legacy(samples::two_quad_mesh(), broken), OutputError);
+  EXPECT_THROW(write_abaqus(samples::two_quad_mesh(), broken), OutputError);
+  EXPECT_THROW(write_png(samples::two_quad_mesh(), broken), OutputError);
 }
 
 TEST(writer_svg, large_meshes_are_filled_without_quad_strokes) {
@@ -115,6 +220,21 @@ TEST(writer_format, from_extension) {
   EXPECT_EQ(format_from_path("out/a.msh"), MeshFormat::Msh41);
   EXPECT_EQ(format_from_path("a.vtu"), MeshFormat::Vtu);
   EXPECT_EQ(format_from_path("a.b/c.SVG"), MeshFormat::Svg);
+  EXPECT_EQ(format_from_path("a.vtk"), MeshFormat::VtkLegacy);
+  EXPECT_EQ(format_from_path("a.inp"), MeshFormat::Abaqus);
+  EXPECT_EQ(format_from_path("a.png"), MeshFormat::Png);
+}
+
+TEST(writer_format, from_name_and_back) {
+  for (MeshFormat f : {MeshFormat::Msh41, MeshFormat::Vtu, MeshFormat::Svg, MeshFormat::Msh41Binary, MeshFormat::Msh22,
+                       MeshFormat::VtkLegacy, MeshFormat::Abaqus, MeshFormat::Png}) {
+    EXPECT_EQ(format_from_name(format_name(f)), f) << format_name(f);
+  }
+  EXPECT_EQ(format_from_name("MSH22"), MeshFormat::Msh22);
+  EXPECT_THROW(format_from_name("msh3"), InputError);
+  EXPECT_EQ(abaqus_element_from_name("s4r"), AbaqusElement::S4R);
+  EXPECT_EQ(abaqus_element_from_name("CAX4"), AbaqusElement::CAX4);
+  EXPECT_THROW(abaqus_element_from_name("C3D8"), InputError);
 }
 
 TEST(writer_format, unknown_extension_is_an_input_error) {
@@ -122,7 +242,7 @@ TEST(writer_format, unknown_extension_is_an_input_error) {
     format_from_path("dir/mesh.txt");
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "unknown output extension '.txt' of 'dir/mesh.txt': use .msh, .vtu or .svg");
+    EXPECT_STREQ(e.what(), "unknown output extension '.txt' of 'dir/mesh.txt': use .msh, .vtu, .vtk, .inp, .svg or .png");
   }
   EXPECT_THROW(format_from_path("a.msh/mesh"), InputError);
 }

@@ -5,6 +5,7 @@
 #include <functional>
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 #include "quadsplit/domain.hpp"
 #include "quadsplit/mesh.hpp"
@@ -31,15 +32,39 @@ Domain read_poly(const std::string& path, const PolyReadOptions& options = {},
 Domain read_poly(std::istream& in, const std::string& name, const PolyReadOptions& options = {},
                  std::vector<std::string>* warnings = nullptr);
 
-/// Output formats.
-enum class MeshFormat { Msh41, Vtu, Svg };
+/// Output formats. Msh41Binary is MSH 4.1 binary, Msh22 MSH 2.2 ASCII,
+/// VtkLegacy the legacy ASCII .vtk format, Abaqus an .inp file.
+enum class MeshFormat { Msh41, Vtu, Svg, Msh41Binary, Msh22, VtkLegacy, Abaqus, Png };
 
-/// Format from a file name's extension (.msh, .vtu, .svg); throws InputError otherwise.
+/// Format from a file name's extension (.msh, .vtu, .svg, .vtk, .inp, .png);
+/// throws InputError otherwise.
 MeshFormat format_from_path(const std::string& path);
+
+/// Format from its name: msh41, msh41b, msh22, vtu, vtk, inp, svg, png
+/// (case-insensitive); throws InputError otherwise.
+MeshFormat format_from_name(const std::string& name);
+
+/// The name format_from_name accepts for `format`.
+const char* format_name(MeshFormat format);
+
+/// Abaqus element type written for every quad.
+enum class AbaqusElement { CPS4, CPE4, CAX4, S4R };
+
+/// Abaqus element type from its name (CPS4, CPE4, CAX4, S4R; case-insensitive);
+/// throws InputError otherwise.
+AbaqusElement abaqus_element_from_name(const std::string& name);
+
+/// Options of the writers that have any.
+struct WriteOptions {
+  AbaqusElement abaqus_element = AbaqusElement::CPS4;
+};
 
 /// Write a mesh. Writes to a temporary name beside `path` and renames it at
 /// the end, so a failed write never leaves a partial file. Throws OutputError.
 void write_mesh(const QuadMesh& mesh, const std::string& path, MeshFormat format);
+
+/// write_mesh with writer options.
+void write_mesh(const QuadMesh& mesh, const std::string& path, MeshFormat format, const WriteOptions& options);
 
 /// Write any file the way write_mesh does: `write` fills a stream opened on a
 /// temporary name beside `path`, which is renamed to `path` once everything is
@@ -50,5 +75,16 @@ void write_file_atomic(const std::string& path, const std::function<void(std::os
 void write_msh41(const QuadMesh& mesh, std::ostream& out);
 void write_vtu(const QuadMesh& mesh, std::ostream& out);
 void write_svg(const QuadMesh& mesh, std::ostream& out);
+/// Gmsh MSH 4.1 binary (little- or big-endian as the machine; Gmsh checks it).
+void write_msh41_binary(const QuadMesh& mesh, std::ostream& out);
+/// Gmsh MSH 2.2 ASCII: physical surface 1 "domain", a physical curve per tag.
+void write_msh22(const QuadMesh& mesh, std::ostream& out);
+/// Legacy VTK ASCII (version 4.2): quads with the .vtu's cell and point data.
+void write_vtk_legacy(const QuadMesh& mesh, std::ostream& out);
+/// Abaqus .inp: *NODE, *ELEMENT (ELSET=DOMAIN), per boundary tag an *NSET,
+/// an *ELSET and an element-face *SURFACE; per leader tag an *NSET. 1-based ids.
+void write_abaqus(const QuadMesh& mesh, std::ostream& out, AbaqusElement element = AbaqusElement::CPS4);
+/// PNG picture (cairo), the SVG's drawing.
+void write_png(const QuadMesh& mesh, std::ostream& out);
 
 }  // namespace quadsplit

@@ -57,7 +57,48 @@ MeshFormat format_from_path(const std::string& path) {
   if (lower == ".msh") return MeshFormat::Msh41;
   if (lower == ".vtu") return MeshFormat::Vtu;
   if (lower == ".svg") return MeshFormat::Svg;
-  throw InputError("unknown output extension '" + extension + "' of '" + path + "': use .msh, .vtu or .svg", "");
+  if (lower == ".vtk") return MeshFormat::VtkLegacy;
+  if (lower == ".inp") return MeshFormat::Abaqus;
+  if (lower == ".png") return MeshFormat::Png;
+  throw InputError("unknown output extension '" + extension + "' of '" + path +
+                       "': use .msh, .vtu, .vtk, .inp, .svg or .png",
+                   "");
+}
+
+namespace {
+struct FormatName {
+  MeshFormat format;
+  const char* name;
+};
+constexpr FormatName format_names[] = {
+    {MeshFormat::Msh41, "msh41"},      {MeshFormat::Msh41Binary, "msh41b"}, {MeshFormat::Msh22, "msh22"},
+    {MeshFormat::Vtu, "vtu"},          {MeshFormat::VtkLegacy, "vtk"},      {MeshFormat::Abaqus, "inp"},
+    {MeshFormat::Svg, "svg"},          {MeshFormat::Png, "png"},
+};
+}  // namespace
+
+MeshFormat format_from_name(const std::string& name) {
+  const std::string lower = lowercase(name);
+  for (const FormatName& f : format_names) {
+    if (lower == f.name) return f.format;
+  }
+  throw InputError("unknown format '" + name + "': use msh41, msh41b, msh22, vtu, vtk, inp, svg or png", "");
+}
+
+const char* format_name(MeshFormat format) {
+  for (const FormatName& f : format_names) {
+    if (f.format == format) return f.name;
+  }
+  return "unknown";
+}
+
+AbaqusElement abaqus_element_from_name(const std::string& name) {
+  const std::string lower = lowercase(name);
+  if (lower == "cps4") return AbaqusElement::CPS4;
+  if (lower == "cpe4") return AbaqusElement::CPE4;
+  if (lower == "cax4") return AbaqusElement::CAX4;
+  if (lower == "s4r") return AbaqusElement::S4R;
+  throw InputError("unknown Abaqus element '" + name + "': use CPS4, CPE4, CAX4 or S4R", "");
 }
 
 void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& write) {
@@ -82,11 +123,20 @@ void write_file_atomic(const std::string& path, const std::function<void(std::os
 }
 
 void write_mesh(const QuadMesh& mesh, const std::string& path, MeshFormat format) {
+  write_mesh(mesh, path, format, WriteOptions{});
+}
+
+void write_mesh(const QuadMesh& mesh, const std::string& path, MeshFormat format, const WriteOptions& options) {
   write_file_atomic(path, [&](std::ostream& out) {
     switch (format) {
       case MeshFormat::Msh41: write_msh41(mesh, out); return;
       case MeshFormat::Vtu: write_vtu(mesh, out); return;
       case MeshFormat::Svg: write_svg(mesh, out); return;
+      case MeshFormat::Msh41Binary: write_msh41_binary(mesh, out); return;
+      case MeshFormat::Msh22: write_msh22(mesh, out); return;
+      case MeshFormat::VtkLegacy: write_vtk_legacy(mesh, out); return;
+      case MeshFormat::Abaqus: write_abaqus(mesh, out, options.abaqus_element); return;
+      case MeshFormat::Png: write_png(mesh, out); return;
     }
     throw OutputError("unknown output format", "");
   });

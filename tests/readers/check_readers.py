@@ -1,11 +1,16 @@
 #!/usr/bin/python3
-"""Reads quadsplit's .msh, .vtu and .svg output with real third-party readers.
+"""Reads quadsplit's output in every format with real third-party readers.
 
 Usage: check_readers.py WRITE_SAMPLE_EXECUTABLE
 
 The executable writes the sample meshes of tests/sample_meshes.hpp (two_quads
-and a warped 20x10 grid) into a temporary folder; this script then checks
-them with gmsh's Python API, meshio, VTK and rsvg-convert.
+and a warped 20x10 grid) into a temporary folder in every format (MSH 4.1
+ASCII .msh, 4.1 binary _b.msh, 2.2 _22.msh, .vtu, legacy .vtk, Abaqus .inp
+with CPS4, _s4r.inp, _cpe4.inp, .svg, .png); this script then checks them
+with gmsh's Python API, meshio, VTK and rsvg-convert.
+
+meshio 5.0 (Debian 12) knows the Abaqus types CPS4 and S4R but not CPE4 or
+CAX4, so _cpe4.inp is checked as text only.
 
 On VTK's scaled Jacobian: verdict's quad_scaled_jacobian is the minimum over
 the corners of the corner cross product divided by the two edge lengths, like
@@ -35,12 +40,18 @@ EXPECTED = {
         "quads": 2,
         "curves": {"wall": 4, "ends": 2, "leader_5": 1},
         "boundary_tags": [3, 3, 3, 3, 3, 7],  # first boundary edge at each node
+        # Abaqus: node set per boundary and leader tag, element set and face sets per boundary tag
+        "nsets": {"WALL": 6, "ENDS": 4, "LEADER_5": 2},
+        "elsets": {"DOMAIN": 2, "WALL": 2, "WALL_S1": 1 + 1, "WALL_S3": 2, "ENDS": 2, "ENDS_S2": 1, "ENDS_S4": 1},
     },
     "grid": {
         "nodes": 21 * 11,
         "quads": 200,
         "curves": {"bottom": 20, "right": 10, "top": 20, "boundary_4": 10, "cut": 10},
         "boundary_tags": None,
+        "nsets": {"BOTTOM": 21, "RIGHT": 11, "TOP": 21, "BOUNDARY_4": 11, "CUT": 11},
+        "elsets": {"DOMAIN": 200, "BOTTOM": 20, "BOTTOM_S1": 20, "RIGHT": 10, "RIGHT_S2": 10, "TOP": 20,
+                   "TOP_S3": 20, "BOUNDARY_4": 10, "BOUNDARY_4_S4": 10},
     },
 }
 
@@ -63,9 +74,9 @@ class GmshApi(unittest.TestCase):
         gmsh.logger.stop()
         gmsh.finalize()
 
-    def check(self, name):
+    def check(self, name, variant=".msh"):
         want = EXPECTED[name]
-        gmsh.open(path(name, ".msh"))
+        gmsh.open(path(name, variant))
         problems = [m for m in gmsh.logger.get() if m.startswith(("Warning", "Error"))]
         self.assertEqual(problems, [])
 
@@ -101,21 +112,135 @@ class GmshApi(unittest.TestCase):
     def test_grid(self):
         self.check("grid")
 
+    def test_two_quads_binary(self):
+        self.check("two_quads", "_b.msh")
+
+    def test_grid_binary(self):
+        self.check("grid", "_b.msh")
+
+    def test_two_quads_msh22(self):
+        self.check("two_quads", "_22.msh")
+
+    def test_grid_msh22(self):
+        self.check("grid", "_22.msh")
+
+    def test_variants_have_identical_nodes_and_quads(self):
+        seen = []
+        for variant in (".msh", "_b.msh", "_22.msh"):
+            gmsh.open(path("grid", variant))
+            tags, coords, _ = gmsh.model.mesh.getNodes()
+            order = np.argsort(tags)
+            _, _, quad_nodes = gmsh.model.mesh.getElements(2)
+            seen.append((coords.reshape(-1, 3)[order], np.asarray(quad_nodes[0])))
+            gmsh.clear()
+        for coords, quads in seen[1:]:
+            self.assertTrue(np.array_equal(coords, seen[0][0]))
+            self.assertTrue(np.array_equal(quads, seen[0][1]))
+
 
 class MeshioMsh(unittest.TestCase):
-    def check(self, name):
+    def check(self, name, variant=".msh"):
         want = EXPECTED[name]
-        mesh = meshio.read(path(name, ".msh"))
+        mesh = meshio.read(path(name, variant))
         self.assertEqual(len(mesh.points), want["nodes"])
         self.assertEqual(len(mesh.cells_dict["quad"]), want["quads"])
         self.assertEqual(len(mesh.cells_dict["line"]), sum(want["curves"].values()))
         self.assertEqual(set(mesh.field_data), set(want["curves"]) | {"domain"})
+        # Physical tags per cell: the quads are all in "domain".
+        domain_tag = mesh.field_data["domain"][0]
+        self.assertEqual(set(mesh.cell_data_dict["gmsh:physical"]["quad"].tolist()), {domain_tag})
+        reference = meshio.read(path(name, ".msh"))
+        self.assertTrue(np.array_equal(mesh.points, reference.points))
+        self.assertTrue(np.array_equal(mesh.cells_dict["quad"], reference.cells_dict["quad"]))
 
     def test_two_quads(self):
         self.check("two_quads")
 
     def test_grid(self):
         self.check("grid")
+
+    def test_binary(self):
+        self.check("two_quads", "_b.msh")
+        self.check("grid", "_b.msh")
+
+    def test_msh22(self):
+        self.check("two_quads", "_22.msh")
+        self.check("grid", "_22.msh")
+
+
+class MeshioVtk(unittest.TestCase):
+    def check(self, name):
+        want = EXPECTED[name]
+        mesh = meshio.read(path(name, ".vtk"))
+        self.assertEqual(mesh.points.shape, (want["nodes"], 3))
+        self.assertEqual(len(mesh.cells_dict["quad"]), want["quads"])
+        xml = meshio.read(path(name, ".vtu"))
+        self.assertTrue(np.array_equal(mesh.points, xml.points))
+        self.assertTrue(np.array_equal(mesh.cells_dict["quad"], xml.cells_dict["quad"]))
+        for field in ("scaled_jacobian", "min_angle", "max_angle", "aspect_ratio"):
+            np.testing.assert_array_equal(mesh.cell_data_dict[field]["quad"].ravel(), xml.cell_data_dict[field]["quad"])
+        self.assertEqual(mesh.point_data["boundary_tag"].ravel().tolist(), xml.point_data["boundary_tag"].tolist())
+
+    def test_two_quads(self):
+        self.check("two_quads")
+
+    def test_grid(self):
+        self.check("grid")
+
+
+class MeshioAbaqus(unittest.TestCase):
+    def check(self, name, variant=".inp", element="CPS4"):
+        want = EXPECTED[name]
+        file = path(name, variant)
+        mesh = meshio.read(file, file_format="abaqus")
+        self.assertEqual(len(mesh.points), want["nodes"])
+        self.assertEqual(list(mesh.cells_dict), ["quad"])
+        self.assertEqual(len(mesh.cells_dict["quad"]), want["quads"])
+        self.assertEqual({k: len(v) for k, v in mesh.point_sets.items()}, want["nsets"])
+        self.assertEqual({k: sum(len(b) for b in v) for k, v in mesh.cell_sets.items()}, want["elsets"])
+        msh = meshio.read(path(name, ".msh"))
+        self.assertTrue(np.array_equal(mesh.points[:, :2], msh.points[:, :2]))
+        self.assertTrue(np.array_equal(mesh.cells_dict["quad"], msh.cells_dict["quad"]))
+        with open(file) as f:
+            text = f.read()
+        self.assertIn(f"*ELEMENT, TYPE={element}, ELSET=DOMAIN\n", text)
+        surfaces = [line for line in text.splitlines() if line.startswith("*SURFACE")]
+        self.assertEqual(len(surfaces), sum(1 for k in want["elsets"] if k != "DOMAIN" and "_S" not in k))
+
+    def test_two_quads(self):
+        self.check("two_quads")
+
+    def test_grid(self):
+        self.check("grid")
+
+    def test_s4r(self):
+        self.check("grid", "_s4r.inp", "S4R")
+        self.assertEqual(meshio.read(path("grid", "_s4r.inp"), file_format="abaqus").points.shape[1], 3)
+
+    def test_surface_faces_are_the_boundary(self):
+        # Each face listed in a *SURFACE is an edge of the named boundary: S1 = nodes 1-2, ..., S4 = 4-1.
+        mesh = meshio.read(path("grid", ".inp"), file_format="abaqus")
+        quads = mesh.cells_dict["quad"]
+        for name in ("BOTTOM", "RIGHT", "TOP", "BOUNDARY_4"):
+            nodes = set(mesh.point_sets[name].tolist())
+            faces = 0
+            for face in range(4):
+                sets = mesh.cell_sets.get(f"{name}_S{face + 1}")
+                if sets is None:
+                    continue
+                for q in np.concatenate(sets):
+                    a, b = quads[q][face], quads[q][(face + 1) % 4]
+                    self.assertIn(a, nodes)
+                    self.assertIn(b, nodes)
+                    faces += 1
+            self.assertEqual(faces, len(nodes) - 1)
+
+    def test_cpe4_text(self):
+        with open(path("grid", "_cpe4.inp")) as f:
+            text = f.read()
+        self.assertIn("*ELEMENT, TYPE=CPE4, ELSET=DOMAIN\n", text)
+        with open(path("grid", ".inp")) as f:
+            self.assertEqual(text.replace("CPE4", "CPS4"), f.read())
 
 
 class MeshioVtu(unittest.TestCase):
@@ -184,6 +309,48 @@ class VtkVtu(unittest.TestCase):
         # Guards the comparison above against a trivially uniform mesh.
         sj = self.ours(self.read("grid"), "scaled_jacobian")
         self.assertGreater(sj.max() - sj.min(), 0.05)
+
+
+class VtkLegacy(unittest.TestCase):
+    def test_grid(self):
+        want = EXPECTED["grid"]
+        reader = vtk.vtkUnstructuredGridReader()
+        errors = []
+        reader.AddObserver("ErrorEvent", lambda *args: errors.append(args))
+        reader.SetFileName(path("grid", ".vtk"))
+        reader.ReadAllScalarsOn()
+        reader.Update()
+        self.assertEqual(errors, [])
+        grid = reader.GetOutput()
+        self.assertEqual(grid.GetNumberOfPoints(), want["nodes"])
+        self.assertEqual(grid.GetNumberOfCells(), want["quads"])
+        self.assertEqual({grid.GetCellType(i) for i in range(grid.GetNumberOfCells())}, {vtk.VTK_QUAD})
+        quality = vtk.vtkMeshQuality()
+        quality.SetInputData(grid)
+        quality.SetQuadQualityMeasureToScaledJacobian()
+        quality.Update()
+        theirs = quality.GetOutput().GetCellData().GetArray("Quality")
+        ours = grid.GetCellData().GetArray("scaled_jacobian")
+        self.assertIsNotNone(ours)
+        np.testing.assert_allclose([ours.GetValue(i) for i in range(want["quads"])],
+                                   [theirs.GetValue(i) for i in range(want["quads"])], rtol=0, atol=1e-9)
+        self.assertIsNotNone(grid.GetPointData().GetArray("boundary_tag"))
+
+
+class Png(unittest.TestCase):
+    def test_png(self):
+        for name in ("two_quads", "grid"):
+            with open(path(name, ".png"), "rb") as f:
+                data = f.read()
+            self.assertEqual(data[:8], b"\x89PNG\r\n\x1a\n")
+            self.assertEqual(data[12:16], b"IHDR")
+            width, height = int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")
+            self.assertGreater(width, 800)
+            self.assertGreater(height, 300)
+            reader = vtk.vtkPNGReader()
+            reader.SetFileName(path(name, ".png"))
+            reader.Update()
+            self.assertEqual(reader.GetOutput().GetDimensions()[:2], (width, height))
 
 
 class Svg(unittest.TestCase):

@@ -1,0 +1,216 @@
+// PNG picture of a mesh through cairo: the SVG writer's drawing (quads
+// coloured by scaled Jacobian, leader and boundary edges on top, a colour bar
+// and a one-line title of counts), rendered at 1.5 pixels per SVG unit.
+//
+// Quads are filled in 256 colour levels, one path per level, so a dense mesh
+// costs a few hundred fills instead of one per quad. Up to 20,000 quads (the
+// SVG's threshold) quad edges are stroked thinly; beyond that there are no
+// quad strokes and fills are not antialiased, so neighbouring quads leave no
+// background seams (the antialiased boundary lines hide the stair steps).
+#include <cairo.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <numeric>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "quadsplit/errors.hpp"
+#include "quadsplit/io.hpp"
+#include "quadsplit/quality.hpp"
+
+namespace quadsplit {
+namespace {
+
+constexpr double plot_size = 800.0;  ///< SVG units along the longer side of the domain
+constexpr double margin = 20.0;
+constexpr double title_height = 40.0;
+constexpr double legend_width = 110.0;
+constexpr double legend_height = 200.0;
+constexpr double pixels_per_unit = 1.5;
+constexpr std::size_t max_stroked_quads = 20000;
+constexpr int colour_levels = 256;
+
+struct Rgb {
+  double r, g, b;
+};
+// Colour map stops at scaled Jacobian 0, 0.5 and 1 (red, yellow, green), as in the SVG.
+constexpr std::array<Rgb, 3> stops{{{215, 48, 39}, {254, 224, 80}, {26, 152, 80}}};
+
+Rgb colour_at(double t) {
+  t = std::isnan(t) ? 0.0 : std::clamp(t, 0.0, 1.0);
+  const std::size_t k = t < 0.5 ? 0 : 1;
+  const double f = (t - 0.5 * static_cast<double>(k)) * 2.0;
+  const Rgb& a = stops[k];
+  const Rgb& b = stops[k + 1];
+  return {(a.r + f * (b.r - a.r)) / 255.0, (a.g + f * (b.g - a.g)) / 255.0, (a.b + f * (b.b - a.b)) / 255.0};
+}
+
+int level_of(double sj) {
+  const double t = std::isnan(sj) ? 0.0 : std::clamp(sj, 0.0, 1.0);
+  return static_cast<int>(std::lround(t * (colour_levels - 1)));
+}
+
+/// Domain coordinates to SVG units, y pointing down (the SVG writer's mapping).
+struct View {
+  double min_x = 0.0;
+  double max_y = 0.0;
+  double scale = 1.0;
+  double width = 0.0;
+  double height = 0.0;
+
+  explicit View(const std::vector<Point>& nodes) {
+    if (nodes.empty()) return;
+    double max_x = nodes[0].x;
+    double min_y = nodes[0].y;
+    min_x = max_x;
+    max_y = min_y;
+    for (const Point& p : nodes) {
+      min_x = std::min(min_x, p.x);
+      max_x = std::max(max_x, p.x);
+      min_y = std::min(min_y, p.y);
+      max_y = std::max(max_y, p.y);
+    }
+    const double extent = std::max(max_x - min_x, max_y - min_y);
+    if (extent > 0.0) scale = plot_size / extent;
+    width = (max_x - min_x) * scale;
+    height = (max_y - min_y) * scale;
+  }
+  double x(const Point& p) const { return margin + (p.x - min_x) * scale; }
+  double y(const Point& p) const { return title_height + (max_y - p.y) * scale; }
+};
+
+using Surface = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
+using Context = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
+
+void quad_path(cairo_t* cr, const QuadMesh& mesh, const View& view, std::size_t q) {
+  const auto& quad = mesh.quads[q];
+  cairo_move_to(cr, view.x(mesh.nodes[quad[0]]), view.y(mesh.nodes[quad[0]]));
+  for (std::size_t k = 1; k < 4; ++k) cairo_line_to(cr, view.x(mesh.nodes[quad[k]]), view.y(mesh.nodes[quad[k]]));
+  cairo_close_path(cr);
+}
+
+void draw_quads(cairo_t* cr, const QuadMesh& mesh, const View& view, const std::vector<double>& sj) {
+  const bool stroked = mesh.quads.size() <= max_stroked_quads;
+  std::vector<std::vector<std::size_t>> by_level(colour_levels);
+  for (std::size_t q = 0; q < mesh.quads.size(); ++q) by_level[static_cast<std::size_t>(level_of(sj[q]))].push_back(q);
+  cairo_save(cr);
+  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
+  if (!stroked) cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);
+  for (int level = 0; level < colour_levels; ++level) {
+    const auto& quads = by_level[static_cast<std::size_t>(level)];
+    if (quads.empty()) continue;
+    const Rgb c = colour_at(static_cast<double>(level) / (colour_levels - 1));
+    cairo_set_source_rgb(cr, c.r, c.g, c.b);
+    for (std::size_t q : quads) quad_path(cr, mesh, view, q);
+    cairo_fill(cr);
+  }
+  cairo_restore(cr);
+  if (!stroked) return;
+  for (std::size_t q = 0; q < mesh.quads.size(); ++q) quad_path(cr, mesh, view, q);
+  cairo_set_source_rgb(cr, 0x33 / 255.0, 0x33 / 255.0, 0x33 / 255.0);
+  cairo_set_line_width(cr, 0.5);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_stroke(cr);
+}
+
+void draw_edges(cairo_t* cr, const QuadMesh& mesh, const View& view, const std::vector<TaggedEdge>& edges,
+                const Rgb& colour, double width) {
+  if (edges.empty()) return;
+  for (const TaggedEdge& e : edges) {
+    cairo_move_to(cr, view.x(mesh.nodes[e.a]), view.y(mesh.nodes[e.a]));
+    cairo_line_to(cr, view.x(mesh.nodes[e.b]), view.y(mesh.nodes[e.b]));
+  }
+  cairo_set_source_rgb(cr, colour.r, colour.g, colour.b);
+  cairo_set_line_width(cr, width);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_stroke(cr);
+}
+
+void draw_legend(cairo_t* cr, double x, double y) {
+  cairo_pattern_t* gradient = cairo_pattern_create_linear(0, y + legend_height, 0, y);
+  for (std::size_t k = 0; k < stops.size(); ++k) {
+    cairo_pattern_add_color_stop_rgb(gradient, 0.5 * static_cast<double>(k), stops[k].r / 255.0, stops[k].g / 255.0,
+                                     stops[k].b / 255.0);
+  }
+  cairo_rectangle(cr, x, y, 20, legend_height);
+  cairo_set_source(cr, gradient);
+  cairo_fill_preserve(cr);
+  cairo_pattern_destroy(gradient);
+  cairo_set_source_rgb(cr, 0x33 / 255.0, 0x33 / 255.0, 0x33 / 255.0);
+  cairo_set_line_width(cr, 0.5);
+  cairo_stroke(cr);
+
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_set_font_size(cr, 12);
+  const std::array<std::pair<double, const char*>, 3> labels{{{0.0, "0"}, {0.5, "0.5"}, {1.0, "1"}}};
+  for (const auto& [value, text] : labels) {
+    cairo_move_to(cr, x + 26, y + (1.0 - value) * legend_height + 4);
+    cairo_show_text(cr, text);
+  }
+  cairo_move_to(cr, x, y + legend_height + 18);
+  cairo_show_text(cr, "scaled Jacobian");
+}
+
+cairo_status_t write_to_stream(void* closure, const unsigned char* data, unsigned int length) {
+  auto* out = static_cast<std::ostream*>(closure);
+  out->write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(length));
+  return *out ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
+}
+
+std::string fixed3(double v) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.3f", v);
+  return text;
+}
+
+}  // namespace
+
+void write_png(const QuadMesh& mesh, std::ostream& out) {
+  const View view(mesh.nodes);
+  const std::vector<double> sj = scaled_jacobians(mesh);
+  const double min_sj = sj.empty() ? 0.0 : *std::min_element(sj.begin(), sj.end());
+  const double mean_sj = sj.empty() ? 0.0 : std::accumulate(sj.begin(), sj.end(), 0.0) / static_cast<double>(sj.size());
+  const double width = std::round(margin + view.width + margin + legend_width);
+  const double height = std::round(title_height + std::max(view.height, legend_height + 30) + margin);
+
+  Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(std::ceil(width * pixels_per_unit)),
+                                             static_cast<int>(std::ceil(height * pixels_per_unit))),
+                  &cairo_surface_destroy);
+  if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
+    throw OutputError(std::string("cannot create the picture: ") + cairo_status_to_string(cairo_surface_status(surface.get())), "");
+  }
+  Context context(cairo_create(surface.get()), &cairo_destroy);
+  cairo_t* cr = context.get();
+  cairo_scale(cr, pixels_per_unit, pixels_per_unit);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_set_font_size(cr, 16);
+  cairo_move_to(cr, margin, 26);
+  const std::string title = std::to_string(mesh.quads.size()) + " quads, " + std::to_string(mesh.nodes.size()) +
+                            " nodes, min SJ " + fixed3(min_sj) + ", mean SJ " + fixed3(mean_sj);
+  cairo_show_text(cr, title.c_str());
+
+  draw_quads(cr, mesh, view, sj);
+  draw_edges(cr, mesh, view, mesh.leader_edges, {0x1f / 255.0, 0x4e / 255.0, 0x9c / 255.0}, 1.5);
+  draw_edges(cr, mesh, view, mesh.boundary_edges, {0, 0, 0}, 2.0);
+  draw_legend(cr, margin + view.width + margin, title_height);
+
+  if (cairo_status(cr) != CAIRO_STATUS_SUCCESS) {
+    throw OutputError(std::string("drawing failed: ") + cairo_status_to_string(cairo_status(cr)), "");
+  }
+  cairo_surface_flush(surface.get());
+  const cairo_status_t status = cairo_surface_write_to_png_stream(surface.get(), write_to_stream, &out);
+  if (status != CAIRO_STATUS_SUCCESS || !out) throw OutputError("writing failed", "");
+  out.flush();
+  if (!out) throw OutputError("writing failed", "");
+}
+
+}  // namespace quadsplit
