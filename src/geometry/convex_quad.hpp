@@ -14,14 +14,19 @@ inline bool strictly_convex(const Point& a, const Point& b, const Point& c, cons
   return orient2d(d, a, b) > 0 && orient2d(a, b, c) > 0 && orient2d(b, c, d) > 0 && orient2d(c, d, a) > 0;
 }
 
-/// Distance from q to the closed segment [a, b] (rounded).
-inline double distance_to_segment(const Point& q, const Point& a, const Point& b) {
+/// Squared distance from q to the closed segment [a, b] (rounded).
+inline double distance_to_segment_sq(const Point& q, const Point& a, const Point& b) {
   const double dx = b.x - a.x, dy = b.y - a.y;
   const double len2 = dx * dx + dy * dy;
   double t = len2 > 0 ? ((q.x - a.x) * dx + (q.y - a.y) * dy) / len2 : 0.0;
   t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
   const double ex = q.x - (a.x + t * dx), ey = q.y - (a.y + t * dy);
-  return std::sqrt(ex * ex + ey * ey);
+  return ex * ex + ey * ey;
+}
+
+/// Distance from q to the closed segment [a, b] (rounded).
+inline double distance_to_segment(const Point& q, const Point& a, const Point& b) {
+  return std::sqrt(distance_to_segment_sq(q, a, b));
 }
 
 /// Smallest distance from a corner of quad a, b, c, d to an edge of the quad
@@ -32,10 +37,10 @@ inline double quad_clearance(const Point& a, const Point& b, const Point& c, con
   double m = INFINITY;
   for (int i = 0; i < 4; ++i) {
     const Point& q = *p[i];
-    m = std::min(m, distance_to_segment(q, *p[(i + 1) % 4], *p[(i + 2) % 4]));
-    m = std::min(m, distance_to_segment(q, *p[(i + 2) % 4], *p[(i + 3) % 4]));
+    m = std::min(m, distance_to_segment_sq(q, *p[(i + 1) % 4], *p[(i + 2) % 4]));
+    m = std::min(m, distance_to_segment_sq(q, *p[(i + 2) % 4], *p[(i + 3) % 4]));
   }
-  return m;
+  return std::sqrt(m);
 }
 
 }  // namespace quadsplit::detail

@@ -17,7 +17,7 @@ struct Vec {
 Vec operator-(const Point& a, const Point& b) { return {a.x - b.x, a.y - b.y}; }
 double cross(const Vec& a, const Vec& b) { return a.x * b.y - a.y * b.x; }
 double dot(const Vec& a, const Vec& b) { return a.x * b.x + a.y * b.y; }
-double length(const Vec& v) { return std::hypot(v.x, v.y); }
+double length(const Vec& v) { return std::sqrt(v.x * v.x + v.y * v.y); }  // no overflow guard needed: hypot is slow
 
 /// Edge to the next corner (e1) and to the previous corner (e2) of corner k.
 struct Corner {

@@ -40,15 +40,26 @@ SmoothStats smooth_laplacian(WorkMesh& work, int sweeps, double relaxation) {
       }
       const Point old = work.pts[v];
       // A move must keep the quads convex and no closer to slivers than
-      // they were (or than the mesh's clearance).
-      const double floor = std::min(work.clearance, quads_clearance(work, adj, static_cast<NodeId>(v)));
+      // they were (or than the mesh's clearance); the old clearance is only
+      // needed when the new one is below the mesh's.
+      double floor = -1.0;
       double dx = relaxation * (sx / (e - b) - old.x);
       double dy = relaxation * (sy / (e - b) - old.y);
       bool moved = false;
       for (int attempt = 0; attempt < 3 && !moved; ++attempt, dx *= 0.5, dy *= 0.5) {
         work.pts[v] = {old.x + dx, old.y + dy};
         const double after = quads_clearance(work, adj, static_cast<NodeId>(v));
-        moved = after >= 0.0 && after >= floor;
+        if (after < 0.0) continue;
+        if (after >= work.clearance) {
+          moved = true;
+        } else {
+          if (floor < 0.0) {
+            work.pts[v] = old;
+            floor = std::min(work.clearance, quads_clearance(work, adj, static_cast<NodeId>(v)));
+            work.pts[v] = {old.x + dx, old.y + dy};
+          }
+          moved = after >= floor;
+        }
       }
       if (moved) {
         ++stats.moves;

@@ -28,7 +28,7 @@ double shortest_edge(const WorkMesh& work, const QuadAdjacency& adj, NodeId v) {
   const Point& p = work.pts[v];
   for (std::int32_t k = adj.nbr_start[v]; k < adj.nbr_start[v + 1]; ++k) {
     const Point& q = work.pts[adj.nbrs[k]];
-    m = std::min(m, std::hypot(q.x - p.x, q.y - p.y));
+    m = std::min(m, std::sqrt((q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y)));
   }
   return m;
 }

@@ -116,14 +116,15 @@ class SplitSearch {
     if (!(a1 > 0.0) || !(a2 > 0.0)) return INFINITY;
     const Point& pa = g_.p[a];
     const Point& pb = g_.p[b];
-    const double len = std::hypot(pb.x - pa.x, pb.y - pa.y);
+    const double dx = pb.x - pa.x, dy = pb.y - pa.y;
+    const double len = std::sqrt(dx * dx + dy * dy);  // hypot's overflow guard is slow and not needed here
     if (std::min(a1, a2) < 2.0 * min_half_area_ * len * len) return INFINITY;  // a1, a2 are doubled areas
     const NodeId na = walk_[a], nb = walk_[b];
     double f = w_.area * area_balance_term(a1, a2) + w_.length * length_term(len, diagonal_) +
                w_.structure * structure_term(work_.valence[na], work_.ideal_valence[na], work_.valence[nb],
                                              work_.ideal_valence[nb]);
     if (f >= bound) return INFINITY;  // the angle term only adds
-    const double d = std::atan2(pb.y - pa.y, pb.x - pa.x);
+    const double d = std::atan2(dy, dx);
     // The cut must leave both ends into the region, clear of the edges
     // there (a near-zero angle means it runs along the boundary).
     const double alpha1 = wrap_positive(d - g_.dir_next[a]);
