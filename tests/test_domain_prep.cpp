@@ -262,6 +262,39 @@ TEST(DomainPrep, TagsReachTheMesh) {
   EXPECT_EQ(m.tag_names, d.tag_names);
 }
 
+Loop scaled(Loop l, double s) {
+  for (Point& p : l.nodes) p = {p.x * s, p.y * s};
+  return l;
+}
+
+TEST(DomainPrep, LargeAndSmallScales) {
+  for (double s : {1e-100, 1e-6, 1e6, 1e100}) {
+    SCOPED_TRACE(::testing::Message() << "scale " << s);
+    mesh_and_check(dom({scaled(rect(0, 0, 1, 1, 4), s), scaled(rect(0.25, 0.25, 0.75, 0.75, 2), s)}), 8, 40);
+  }
+}
+
+// BUG: valid input at tiny scale fails with MeshingError (which errors.hpp
+// reserves for bugs). At 1e-160 the check's area sum lands in the subnormal
+// range ("area mismatch: quads cover 1.004e-320, the domain's area is
+// 1e-320"); at 1e-170 orient2d's exact stage underflows (see
+// Orient2d.DISABLED_ExactForTinyCoordinates) and the loop cannot be
+// quadrangulated. Either mesh it (e.g. rescale internally) or refuse tiny
+// coordinates with an InputError as read_poly refuses huge ones.
+TEST(DomainPrep, DISABLED_TinyScaleMeshesOrIsRefused) {
+  for (double s : {1e-160, 1e-170}) {
+    SCOPED_TRACE(::testing::Message() << "scale " << s);
+    try {
+      const QuadMesh m = mesh(dom({scaled(rect(0, 0, 1, 1, 4), s)}));
+      EXPECT_TRUE(check_mesh(m, dom({scaled(rect(0, 0, 1, 1, 4), s)})).ok());
+    } catch (const InputError&) {
+      // Refusing is acceptable.
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << e.what();
+    }
+  }
+}
+
 // ---------------------------------------------------------------- errors
 
 /// mesh(d) must throw InputError whose text contains every one of `words`.
@@ -282,6 +315,19 @@ TEST(DomainPrepErrors, OddBoundaryEdgeCount) {
   expect_input_error(dom({five}), {"odd", "5 boundary edges"});
   // Odd only in total with a hole: 16 + 3.
   expect_input_error(dom({rect(0, 0, 4, 4, 4), Loop{{{1, 1}, {2, 1}, {1.5, 2}}, {}}}), {"odd", "19"});
+}
+
+// BUG (src/domain/prepare_domain.cpp, odd-region error): the parity that
+// matters is the length of the region's walk, which counts leader edges,
+// but the message reports only the loop edges: a corner cut off by a
+// 3-edge leader (4 loop + 3 leader edges) is refused with "has 4 boundary
+// edges, an odd number", and the 3-edge chord below with "has 8 boundary
+// edges, an odd number". The count must be the odd one (and say leader
+// edges count), or the user cannot see what to fix.
+TEST(DomainPrepErrors, DISABLED_OddPartMessageCountsLeaderEdges) {
+  expect_input_error(dom({rect(0, 0, 4, 4, 8)}, {leader({{1, 0}, {1, 0.5}, {0.5, 1}, {0, 1}})}), {"7", "leader"});
+  expect_input_error(dom({rect(0, 0, 1, 1, 4)}, {leader({{0.5, 0}, {0.5, 1.0 / 3}, {0.5, 2.0 / 3}, {0.5, 1}})}),
+                     {"11", "leader"});
 }
 
 TEST(DomainPrepErrors, CrossingLoops) {
@@ -338,6 +384,14 @@ TEST(DomainPrepErrors, HolePointInsideTheMeshedRegion) {
   expect_input_error(dom({rect(0, 0, 1, 1, 2)}, {}, {{0.5, 0.5}}), {"hole point", "(0.5, 0.5)"});
   // In the annulus rather than the hole.
   expect_input_error(dom({rect(0, 0, 4, 4, 4), rect(1, 1, 3, 3, 2)}, {}, {{0.5, 0.5}}), {"hole point"});
+}
+
+// BUG (contract mismatch, src/domain/face_classes.cpp vs domain.hpp): the
+// header says of hole_points "each must lie in a hole, else it is an
+// error", but a point outside every loop is silently accepted (only points
+// inside the meshed region are refused). Either the doc or the check is wrong.
+TEST(DomainPrepErrors, DISABLED_HolePointOutsideEveryLoop) {
+  expect_input_error(dom({rect(0, 0, 4, 4, 8)}, {}, {{5, 5}}), {"hole point", "(5, 5)"});
 }
 
 TEST(DomainPrepErrors, NoLoopAndDuplicates) {

@@ -216,6 +216,30 @@ TEST(Orient2d, LargeOffsetTinyPerturbations) {
   EXPECT_GT(naive_wrong, 3000);  // the cases are hard enough to need exactness
 }
 
+// BUG (src/geometry/predicates.cpp, orient2d_exact): the header promises
+// exactness "for all finite inputs whose products do not overflow", but the
+// products underflow for tiny coordinates: below about 1e-154 the fma error
+// terms of two_product fall into the subnormal range and are rounded (or
+// flushed to 0), so the exact stage returns the wrong sign. Triangle
+// (0,0), (1e-170,0), (0,1e-170) comes out collinear. Nothing rejects such
+// coordinates (read_poly bounds only large magnitudes, at 1e150), and
+// mesh() then fails with a MeshingError (see test_domain_prep).
+TEST(Orient2d, DISABLED_ExactForTinyCoordinates) {
+  EXPECT_EQ(orient2d({0, 0}, {1e-170, 0}, {0, 1e-170}), 1);
+  EXPECT_EQ(orient2d({0, 0}, {0, 1e-170}, {1e-170, 0}), -1);
+  const double y = 1e-160;
+  EXPECT_EQ(orient2d({1e-160, y}, {3e-160, y}, {1e-160, std::nextafter(y, 1.0)}), 1);
+  // The classroom examples scaled by 2^-560: exact scaling, same signs.
+  const Point q{std::ldexp(12.0, -560), std::ldexp(12.0, -560)}, r{std::ldexp(24.0, -560), std::ldexp(24.0, -560)};
+  int wrong = 0;
+  for (int i = 0; i < 16; ++i)
+    for (int j = 0; j < 16; ++j) {
+      const Point p{std::ldexp(0.5 + std::ldexp(i, -53), -560), std::ldexp(0.5 + std::ldexp(j, -53), -560)};
+      wrong += orient2d(p, q, r) != (j > i ? 1 : (j < i ? -1 : 0));
+    }
+  EXPECT_EQ(wrong, 0);
+}
+
 // ---------------------------------------------------------------- segments
 
 TEST(SegmentsIntersect, Cases) {
