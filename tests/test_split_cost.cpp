@@ -249,14 +249,9 @@ TEST(NodesOnSplit, ParityAndRangeOverAllPairs) {
   }
 }
 
-// BUG (src/split/split_search.cpp, nodes_on_split): the comment promises
-// "the integer of the right parity nearest to `want`", but when floor(want)
-// has the wrong parity and the fractional part is <= 0.5 it takes
-// floor(want) - 1 (distance 1 + frac) instead of floor(want) + 1 (distance
-// 1 - frac). E.g. want = 4.3 with odd parity gives 3, not 5; want = 1.2 with
-// even parity gives 0, not 2. New lines get up to ~1.5 nodes fewer than
-// their spacing asks for (coarser than the grading wants near the cut).
-TEST(NodesOnSplit, DISABLED_NearestIntegerOfTheParity) {
+// The count nearest to what the spacing asks for, of the parity that keeps
+// both halves even (want = 4.3 with odd parity gives 5, not 3).
+TEST(NodesOnSplit, NearestIntegerOfTheParity) {
   WorkMesh w = circle_mesh(8, 1.0);
   set_want(w, 0, 4, 4.3);  // odd m
   EXPECT_EQ(nodes_on_split(w, 0, 4, 0, 4, 8), 5);

@@ -269,7 +269,7 @@ int nodes_on_split(const WorkMesh& work, NodeId na, NodeId nb, int a, int b, int
   // The integer of the right parity nearest to `want`, at least 0 (or 1).
   int m = static_cast<int>(std::floor(want));
   if (m < 0) m = 0;
-  if (m % 2 != parity) m = (want - m > 0.5 || m == 0) ? m + 1 : m - 1;
+  if (m % 2 != parity) ++m;  // want is in [m, m+1): m+1 is the nearest of the other parity
   if (m < parity) m = parity;
   // A 3-node half closed by one node would be a quad with a straight corner.
   if ((k1 == 3 || k2 == 3) && m < 3) m = 3;
