@@ -3,6 +3,7 @@
 #include "quadsplit/mesh.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 
 #include "domain/prepare_domain.hpp"
@@ -57,10 +58,9 @@ QuadMesh to_quad_mesh(const detail::WorkMesh& work, const detail::PreparedDomain
   return out;
 }
 
-}  // namespace
 
-QuadMesh mesh(const Domain& domain, const MeshOptions& options) {
-  check_options(options);
+// Meshes a domain whose coordinates are of moderate magnitude.
+QuadMesh mesh_scaled(const Domain& domain, const MeshOptions& options) {
   const auto t0 = Clock::now();
   detail::WorkMesh work;
   const detail::PreparedDomain prep = detail::prepare_domain(domain, work);
@@ -78,6 +78,50 @@ QuadMesh mesh(const Domain& domain, const MeshOptions& options) {
                        " problems): " + report.problems.front();
     throw MeshingError(what, "");
   }
+  return out;
+}
+
+// Power of two that brings the largest coordinate near 1, or 0 when the
+// coordinates are already of moderate size. Scaling by it is exact, so the
+// mesh is the same as in the original coordinates, without the underflow of
+// squared lengths and areas of tiny domains (or overflow of huge ones).
+int scale_exponent(const Domain& domain) {
+  double m = 0.0;
+  auto see = [&](const Point& p) {
+    if (std::isfinite(p.x) && std::isfinite(p.y)) m = std::max({m, std::fabs(p.x), std::fabs(p.y)});
+  };
+  for (const Loop& l : domain.loops)
+    for (const Point& p : l.nodes) see(p);
+  for (const Leader& l : domain.leaders)
+    for (const Point& p : l.nodes) see(p);
+  if (m == 0.0) return 0;
+  const int e = std::ilogb(m);
+  return (e < -100 || e > 100) ? -e : 0;
+}
+
+Domain scaled(const Domain& domain, int k) {
+  auto s = [k](Point& p) { p = {std::ldexp(p.x, k), std::ldexp(p.y, k)}; };
+  Domain d = domain;
+  for (Loop& l : d.loops)
+    for (Point& p : l.nodes) s(p);
+  for (Leader& l : d.leaders)
+    for (Point& p : l.nodes) s(p);
+  for (Point& p : d.hole_points) s(p);
+  for (SizeSource& src : d.size_sources) {
+    s(src.at);
+    src.size = std::ldexp(src.size, k);
+  }
+  return d;
+}
+
+}  // namespace
+
+QuadMesh mesh(const Domain& domain, const MeshOptions& options) {
+  check_options(options);
+  const int k = scale_exponent(domain);
+  if (k == 0) return mesh_scaled(domain, options);
+  QuadMesh out = mesh_scaled(scaled(domain, k), options);
+  for (Point& p : out.nodes) p = {std::ldexp(p.x, -k), std::ldexp(p.y, -k)};
   return out;
 }
 

@@ -281,7 +281,7 @@ TEST(DomainPrep, LargeAndSmallScales) {
 // Orient2d.DISABLED_ExactForTinyCoordinates) and the loop cannot be
 // quadrangulated. Either mesh it (e.g. rescale internally) or refuse tiny
 // coordinates with an InputError as read_poly refuses huge ones.
-TEST(DomainPrep, DISABLED_TinyScaleMeshesOrIsRefused) {
+TEST(DomainPrep, TinyScaleMeshesOrIsRefused) {
   for (double s : {1e-160, 1e-170}) {
     SCOPED_TRACE(::testing::Message() << "scale " << s);
     try {
@@ -324,7 +324,7 @@ TEST(DomainPrepErrors, OddBoundaryEdgeCount) {
 // edges, an odd number", and the 3-edge chord below with "has 8 boundary
 // edges, an odd number". The count must be the odd one (and say leader
 // edges count), or the user cannot see what to fix.
-TEST(DomainPrepErrors, DISABLED_OddPartMessageCountsLeaderEdges) {
+TEST(DomainPrepErrors, OddPartMessageCountsLeaderEdges) {
   expect_input_error(dom({rect(0, 0, 4, 4, 8)}, {leader({{1, 0}, {1, 0.5}, {0.5, 1}, {0, 1}})}), {"7", "leader"});
   expect_input_error(dom({rect(0, 0, 1, 1, 4)}, {leader({{0.5, 0}, {0.5, 1.0 / 3}, {0.5, 2.0 / 3}, {0.5, 1}})}),
                      {"11", "leader"});
@@ -390,7 +390,7 @@ TEST(DomainPrepErrors, HolePointInsideTheMeshedRegion) {
 // header says of hole_points "each must lie in a hole, else it is an
 // error", but a point outside every loop is silently accepted (only points
 // inside the meshed region are refused). Either the doc or the check is wrong.
-TEST(DomainPrepErrors, DISABLED_HolePointOutsideEveryLoop) {
+TEST(DomainPrepErrors, HolePointOutsideEveryLoop) {
   expect_input_error(dom({rect(0, 0, 4, 4, 8)}, {}, {{5, 5}}), {"hole point", "(5, 5)"});
 }
 

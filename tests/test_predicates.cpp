@@ -224,7 +224,7 @@ TEST(Orient2d, LargeOffsetTinyPerturbations) {
 // (0,0), (1e-170,0), (0,1e-170) comes out collinear. Nothing rejects such
 // coordinates (read_poly bounds only large magnitudes, at 1e150), and
 // mesh() then fails with a MeshingError (see test_domain_prep).
-TEST(Orient2d, DISABLED_ExactForTinyCoordinates) {
+TEST(Orient2d, ExactForTinyCoordinates) {
   EXPECT_EQ(orient2d({0, 0}, {1e-170, 0}, {0, 1e-170}), 1);
   EXPECT_EQ(orient2d({0, 0}, {0, 1e-170}, {1e-170, 0}), -1);
   const double y = 1e-160;

@@ -335,7 +335,31 @@ void check_boundary_count(const Domain& domain, const MeshFacts& facts, ProblemL
   }
 }
 
+// Areas of very small (or large) domains under- (over-)flow: compare them
+// after scaling every coordinate by one power of two, which is exact.
+int area_scale_exponent(const Domain& domain) {
+  double m = 0.0;
+  for (const Loop& l : domain.loops)
+    for (const Point& p : l.nodes)
+      if (std::isfinite(p.x) && std::isfinite(p.y)) m = std::max({m, std::fabs(p.x), std::fabs(p.y)});
+  if (m == 0.0) return 0;
+  const int e = std::ilogb(m);
+  return (e < -100 || e > 100) ? -e : 0;
+}
+
 void check_area(const Domain& domain, const QuadMesh& mesh, const MeshFacts& facts, ProblemLog& log) {
+  if (const int k = area_scale_exponent(domain); k != 0) {
+    auto s = [k](Point& p) { p = {std::ldexp(p.x, k), std::ldexp(p.y, k)}; };
+    Domain d = domain;
+    for (Loop& l : d.loops)
+      for (Point& p : l.nodes) s(p);
+    QuadMesh m;
+    m.nodes = mesh.nodes;
+    m.quads = mesh.quads;
+    for (Point& p : m.nodes) s(p);
+    check_area(d, m, facts, log);
+    return;
+  }
   CompensatedSum twice;
   for (std::size_t q = 0; q < mesh.quads.size(); ++q) {
     if (facts.usable_quad[q]) twice.add(twice_quad_area(mesh, q));

@@ -121,7 +121,11 @@ FaceClasses classify_faces(const PlanarGraph& g, const WorkMesh& work, const Fac
   }
   for (std::size_t k = 0; k < hole_points.size(); ++k) {
     const std::int32_t w = smallest_containing(hole_points[k], -1);
-    if (w >= 0 && fc.in_domain[w])
+    if (w < 0)
+      throw InputError("hole point " + describe(hole_points[k]) +
+                           " lies outside every loop, not in a hole; remove it or fix the loops",
+                       "hole " + std::to_string(k + 1));
+    if (fc.in_domain[w])
       throw InputError("hole point " + describe(hole_points[k]) +
                            " lies inside the meshed region, not in a hole; remove it or fix the loops",
                        "hole " + std::to_string(k + 1));

@@ -66,12 +66,17 @@ PreparedDomain prepare_domain(const Domain& domain, WorkMesh& work) {
     walk.reserve(hw.size());
     for (std::int32_t h : hw) walk.push_back(he_origin(g, h));
     if (walk.size() % 2 != 0) {
-      std::size_t loop_edges = 0;
-      for (std::int32_t h : hw) loop_edges += g.edges[h >> 1].kind == EdgeKind::Loop;
+      std::size_t loop_edges = 0, leader_edges = 0;
+      for (std::int32_t h : hw) {
+        loop_edges += g.edges[h >> 1].kind == EdgeKind::Loop;
+        leader_edges += g.edges[h >> 1].kind == EdgeKind::Leader;
+      }
       throw InputError("the region whose boundary passes " + describe(work.pts[walk[0]]) + " has " +
-                           std::to_string(loop_edges) +
-                           " boundary edges, an odd number; an all-quad mesh needs an even count: add or "
-                           "remove one boundary node (or subdivide with --size)",
+                           std::to_string(walk.size()) + " boundary edges (" + std::to_string(loop_edges) +
+                           " on loops, " + std::to_string(leader_edges) +
+                           " on leaders: a leader edge counts once for each side of it in the region), an odd "
+                           "number; an all-quad mesh needs an even count: add or remove one node on its "
+                           "boundary or on a leader that cuts it (or subdivide with --size)",
                        "");
     }
     const std::size_t n = walk.size();

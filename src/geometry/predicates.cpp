@@ -47,7 +47,21 @@ int exact_sign_of_sum(std::array<double, 12>& t) {
   return 0;
 }
 
+int orient2d_expanded(const Point& a, const Point& b, const Point& c);
+
+// Products of tiny coordinates underflow and of huge ones overflow: scale
+// all six by one power of two first (exact, and the sign is unchanged).
 int orient2d_exact(const Point& a, const Point& b, const Point& c) {
+  const double m = std::max({std::fabs(a.x), std::fabs(a.y), std::fabs(b.x), std::fabs(b.y), std::fabs(c.x),
+                             std::fabs(c.y)});
+  if (m == 0.0) return 0;
+  const int e = std::ilogb(m);
+  if (e > -400 && e < 400) return orient2d_expanded(a, b, c);
+  auto s = [&](const Point& p) { return Point{std::ldexp(p.x, -e), std::ldexp(p.y, -e)}; };
+  return orient2d_expanded(s(a), s(b), s(c));
+}
+
+int orient2d_expanded(const Point& a, const Point& b, const Point& c) {
   // det = (ax-cx)(by-cy) - (ay-cy)(bx-cx)
   //     = ax*by - ax*cy - cx*by - ay*bx + ay*cx + cy*bx   (cx*cy cancels)
   std::array<double, 12> t{};
