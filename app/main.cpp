@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "check_command.hpp"
 #include "quadsplit/quadsplit.hpp"
 
 #ifndef QUADSPLIT_VERSION
@@ -35,7 +36,20 @@ struct MeshCommand {
   int smooth = quadsplit::MeshOptions{}.smooth_sweeps;
   int threads = 0;
   std::string report;  ///< empty: no report
+  std::string format;          ///< --format; empty: from the extension
+  std::string abaqus_element;  ///< --abaqus-element; empty: CPS4
 };
+
+/// The output format: --format if given, else the extension's.
+quadsplit::MeshFormat output_format(const MeshCommand& cmd) {
+  return cmd.format.empty() ? quadsplit::format_from_path(cmd.output) : quadsplit::format_from_name(cmd.format);
+}
+
+quadsplit::WriteOptions write_options(const MeshCommand& cmd) {
+  quadsplit::WriteOptions options;
+  if (!cmd.abaqus_element.empty()) options.abaqus_element = quadsplit::abaqus_element_from_name(cmd.abaqus_element);
+  return options;
+}
 
 /// Seconds spent per stage (the report's "time_s").
 struct Timings {
@@ -78,7 +92,11 @@ void validate(const MeshCommand& cmd) {
   }
   if (cmd.smooth < 0) throw quadsplit::InputError("--smooth must be >= 0, got " + std::to_string(cmd.smooth), "");
   if (cmd.threads < 0) throw quadsplit::InputError("--threads must be >= 0, got " + std::to_string(cmd.threads), "");
-  quadsplit::format_from_path(cmd.output);
+  const quadsplit::MeshFormat format = output_format(cmd);
+  write_options(cmd);
+  if (!cmd.abaqus_element.empty() && format != quadsplit::MeshFormat::Abaqus) {
+    throw quadsplit::InputError("--abaqus-element applies only to Abaqus output (.inp or --format inp)", "");
+  }
   require_folder_of(cmd.output, "-o");
   if (!cmd.report.empty()) require_folder_of(cmd.report, "--report");
 }
@@ -100,6 +118,12 @@ nlohmann::ordered_json make_report(const quadsplit::QuadMesh& mesh, const quadsp
                        {"fraction_angles_45_135", q.fraction_angles_45_135},
                        {"max_aspect_ratio", q.max_aspect_ratio},
                        {"mean_aspect_ratio", q.mean_aspect_ratio}};
+  const auto histogram = [](const quadsplit::Histogram& h) {
+    return nlohmann::ordered_json{
+        {"min", h.min}, {"max", h.max}, {"counts", h.counts}, {"below", h.below}, {"above", h.above}};
+  };
+  report["histograms"] = {{"scaled_jacobian", histogram(quadsplit::scaled_jacobian_histogram(mesh))},
+                          {"angle_deg", histogram(quadsplit::angle_histogram(mesh))}};
   return report;
 }
 
@@ -120,7 +144,7 @@ void run_mesh(const MeshCommand& cmd) {
   timings.smooth = mesh.times.smooth;
 
   start = Clock::now();
-  quadsplit::write_mesh(mesh, cmd.output, quadsplit::format_from_path(cmd.output));
+  quadsplit::write_mesh(mesh, cmd.output, output_format(cmd), write_options(cmd));
   timings.write = seconds_since(start);
 
   const quadsplit::QualitySummary quality = quadsplit::summarize_quality(mesh);
@@ -144,12 +168,19 @@ int main(int argc, char** argv) {
   MeshCommand cmd;
   CLI::App* mesh = app.add_subcommand("mesh", "Mesh a domain and write the mesh (and a report).");
   mesh->add_option("INPUT", cmd.input, "input domain, Triangle .poly file")->required()->check(CLI::ExistingFile);
-  mesh->add_option("-o,--output", cmd.output, "output mesh: .msh (Gmsh 4.1), .vtu (VTK) or .svg (picture)")
+  mesh->add_option("-o,--output", cmd.output,
+                   "output: .msh (Gmsh 4.1), .vtu (VTK XML), .vtk (legacy VTK), .inp (Abaqus), .svg or .png (picture)")
       ->required();
+  mesh->add_option("--format", cmd.format,
+                   "output format instead of the extension's: msh41, msh41b (binary), msh22, vtu, vtk, inp, svg, png");
+  mesh->add_option("--abaqus-element", cmd.abaqus_element, "Abaqus element type: CPS4 (default), CPE4, CAX4 or S4R");
   CLI::Option* size = mesh->add_option("--size", cmd.size, "target boundary edge length (default: keep the segments)");
   mesh->add_option("--smooth", cmd.smooth, "smoothing sweeps, 0 for none")->capture_default_str();
   mesh->add_option("--threads", cmd.threads, "worker threads, 0 for every core")->capture_default_str();
   mesh->add_option("--report", cmd.report, "write a JSON report of sizes, times and quality");
+
+  quadsplit::cli::CheckCommand check_cmd;
+  CLI::App* check = quadsplit::cli::add_check_command(app, check_cmd);
 
   try {
     app.parse(argc, argv);
@@ -158,6 +189,7 @@ int main(int argc, char** argv) {
     print_diagnostic("error", e.what());
     return 2;
   }
+  if (check->parsed()) return quadsplit::cli::run_check(check_cmd);
   cmd.size_given = size->count() > 0;
 
   try {

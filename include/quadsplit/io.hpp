@@ -71,6 +71,24 @@ void write_mesh(const QuadMesh& mesh, const std::string& path, MeshFormat format
 /// written; on any failure the temporary is removed. Throws OutputError naming `path`.
 void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& write);
 
+/// What read_mesh found besides the quads.
+struct MeshReadInfo {
+  std::string format;                  ///< "msh41", "msh41b", "msh22", "msh22b", "vtu" or "inp"
+  std::vector<long long> quad_ids;     ///< the file's id of each quad (element tag, cell index, element number)
+  std::size_t other_cells = 0;         ///< 2D or 3D cells that are not 4-node quads (skipped)
+  std::size_t unused_nodes = 0;        ///< nodes no quad uses (dropped)
+  std::vector<std::string> warnings;
+};
+
+/// Read a quad mesh back: Gmsh .msh (4.1 ASCII or binary, 2.2 ASCII or
+/// binary), VTK XML .vtu (uncompressed: ascii, inline binary or appended
+/// data) or Abaqus .inp. Nodes no quad uses are dropped; boundary_edges are
+/// the edges used by one quad, oriented with it, tagged from the file's line
+/// elements (MSH physical curve, else entity) or Abaqus surfaces (1, 2, ...
+/// in order, named after them), tag 0 otherwise; line elements between two
+/// quads become leader_edges. Throws InputError naming the file.
+QuadMesh read_mesh(const std::string& path, MeshReadInfo* info = nullptr);
+
 /// Stream writers (no temporary file).
 void write_msh41(const QuadMesh& mesh, std::ostream& out);
 void write_vtu(const QuadMesh& mesh, std::ostream& out);

@@ -42,4 +42,31 @@ std::vector<double> scaled_jacobians(const QuadMesh& mesh);
 /// nodes not on the mesh boundary (edges used by one quad).
 QualitySummary summarize_quality(const QuadMesh& mesh);
 
+/// A quad of low quality: its index, scaled Jacobian and centre (corner average).
+struct WorstQuad {
+  std::size_t quad = 0;
+  double scaled_jacobian = 0.0;
+  Point centre;
+};
+
+/// The `count` quads of lowest scaled Jacobian, worst first (ties by index).
+std::vector<WorstQuad> worst_quads(const QuadMesh& mesh, std::size_t count);
+
+/// Counts of values in equal bins over [min, max]; a value equal to max is in
+/// the last bin, values outside (and NaN, counted as below) in below/above.
+struct Histogram {
+  double min = 0.0;
+  double max = 0.0;
+  std::vector<std::size_t> counts;
+  std::size_t below = 0;
+  std::size_t above = 0;
+};
+
+/// Per-quad scaled Jacobian in `bins` bins over [-1, 1].
+Histogram scaled_jacobian_histogram(const QuadMesh& mesh, std::size_t bins = 20);
+
+/// Every interior angle of every quad, degrees, in `bins` bins over [0, 180]
+/// (reflex corners of non-convex quads are counted in `above`).
+Histogram angle_histogram(const QuadMesh& mesh, std::size_t bins = 36);
+
 }  // namespace quadsplit

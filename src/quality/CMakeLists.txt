@@ -1,2 +1,3 @@
 target_sources(quadsplit PRIVATE quality.cpp)
 target_sources(quadsplit PRIVATE summary.cpp)
+target_sources(quadsplit PRIVATE distribution.cpp)
