@@ -13,6 +13,7 @@ namespace quadsplit::cli {
 struct CheckCommand {
   std::string mesh;
   std::string poly;    ///< empty: check the mesh alone
+  double size = 0.0;   ///< --size the mesh was made with (read_poly's subdivision)
   std::string report;  ///< empty: no JSON report
 };
 
