@@ -1,5 +1,5 @@
 // quadsplit command-line tool:
-//   quadsplit mesh INPUT.poly -o OUT [--size H] [--smooth N] [--threads N] [--report REPORT.json]
+//   quadsplit mesh INPUT.poly|INPUT.json -o OUT [--size H] [--smooth N] [--threads N] [--report REPORT.json]
 // Exit codes: 0 success; 2 bad input or options; 1 meshing, output or other failure.
 #include <CLI/CLI.hpp>
 
@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "check_command.hpp"
+#include "quadsplit/json_domain.hpp"
 #include "quadsplit/quadsplit.hpp"
 
 #ifndef QUADSPLIT_VERSION
@@ -132,7 +133,7 @@ void run_mesh(const MeshCommand& cmd) {
   Timings timings;
   std::vector<std::string> warnings;
   auto start = Clock::now();
-  const quadsplit::Domain domain = quadsplit::read_poly(cmd.input, {cmd.size}, &warnings);
+  const quadsplit::Domain domain = quadsplit::read_domain(cmd.input, cmd.size, &warnings);
   timings.read = seconds_since(start);
   for (const std::string& w : warnings) print_diagnostic("warning", w);
 
@@ -160,21 +161,25 @@ void run_mesh(const MeshCommand& cmd) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Turns a 2D domain (.poly) into an all-quadrilateral mesh by recursive domain splitting.",
+  CLI::App app{"Turns a 2D domain (.poly or .json) into an all-quadrilateral mesh by recursive domain splitting.",
                "quadsplit"};
   app.set_version_flag("--version", "quadsplit " QUADSPLIT_VERSION);
   app.require_subcommand(1);
 
   MeshCommand cmd;
   CLI::App* mesh = app.add_subcommand("mesh", "Mesh a domain and write the mesh (and a report).");
-  mesh->add_option("INPUT", cmd.input, "input domain, Triangle .poly file")->required()->check(CLI::ExistingFile);
+  mesh->add_option("INPUT", cmd.input, "input domain: Triangle .poly, or .json (docs/input-format.md)")
+      ->required()
+      ->check(CLI::ExistingFile);
   mesh->add_option("-o,--output", cmd.output,
                    "output: .msh (Gmsh 4.1), .vtu (VTK XML), .vtk (legacy VTK), .inp (Abaqus), .svg or .png (picture)")
       ->required();
   mesh->add_option("--format", cmd.format,
                    "output format instead of the extension's: msh41, msh41b (binary), msh22, vtu, vtk, inp, svg, png");
   mesh->add_option("--abaqus-element", cmd.abaqus_element, "Abaqus element type: CPS4 (default), CPE4, CAX4 or S4R");
-  CLI::Option* size = mesh->add_option("--size", cmd.size, "target boundary edge length (default: keep the segments)");
+  CLI::Option* size = mesh->add_option(
+      "--size", cmd.size,
+      "target boundary edge length (.poly: default keeps the segments; .json: the default where the file gives none)");
   mesh->add_option("--smooth", cmd.smooth, "smoothing sweeps, 0 for none")->capture_default_str();
   mesh->add_option("--threads", cmd.threads, "worker threads, 0 for every core")->capture_default_str();
   mesh->add_option("--report", cmd.report, "write a JSON report of sizes, times and quality");
