@@ -111,11 +111,14 @@ void draw_quads(cairo_t* cr, const QuadMesh& mesh, const View& view, const std::
   }
   cairo_restore(cr);
   if (!stroked) return;
-  for (std::size_t q = 0; q < mesh.quads.size(); ++q) quad_path(cr, mesh, view, q);
   cairo_set_source_rgb(cr, 0x33 / 255.0, 0x33 / 255.0, 0x33 / 255.0);
   cairo_set_line_width(cr, 0.5);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  cairo_stroke(cr);
+  // Stroked in batches: cairo's stroker slows down more than linearly on one huge path.
+  for (std::size_t q = 0; q < mesh.quads.size(); ++q) {
+    quad_path(cr, mesh, view, q);
+    if ((q + 1) % 256 == 0 || q + 1 == mesh.quads.size()) cairo_stroke(cr);
+  }
 }
 
 void draw_edges(cairo_t* cr, const QuadMesh& mesh, const View& view, const std::vector<TaggedEdge>& edges,
