@@ -167,6 +167,20 @@ TEST(TriangleFallback, ThinSliver) {
   run_fallback({{0, 0}, {5.4, 0}, {5.4, 0.02}, {4.3, 0.0195}, {3.2, 0.019}, {2.1, 0.019}, {1.0, 0.0195}, {0, 0.02}});
 }
 
+TEST(TriangleFallback, CoastlineSliverNeedsAFan) {
+  // From a coastline mesh: two nearly coincident lines (width ~1e-5 over a
+  // length of 0.013, far from the origin). Ear clipping leaves flat
+  // triangles whose collars round badly; a fan from one end works.
+  run_fallback({{150.7311443310069, -22.625330311140484},
+                {150.73111201290976, -22.626887366899098},
+                {150.73138998793971, -22.61376956652337},
+                {150.73136659120104, -22.614860730734907},
+                {150.73134562490992, -22.615838545073139},
+                {150.73132683659202, -22.616714784295375},
+                {150.73131000000001, -22.6175},
+                {150.73123319237286, -22.621130296818894}});
+}
+
 TEST(TriangleFallback, ManyNodesOnACircle) {
   std::vector<Point> loop;
   for (int k = 0; k < 40; ++k) {

@@ -27,6 +27,9 @@ constexpr double kMinClearance = 1e-9;
 // along the cut (e.g. between two nearly coincident lines).
 constexpr double kMinHalfArea = 1e-3;
 constexpr double kMinCutAngleRelaxed = 1e-6;
+// Loops with more nodes than this try only every k-th node as an end
+// (k = n / kFullSearch), so a split costs O(kFullSearch^2), not O(n^2).
+constexpr int kFullSearch = 1200;
 constexpr double kMinHalfAreaRelaxed = 1e-9;
 
 
@@ -143,7 +146,7 @@ class SplitSearch {
   std::vector<Scored> best_candidates(std::size_t keep) const {
     std::priority_queue<Scored> heap;  // max-heap of the best `keep`
     std::vector<Scored> all;
-    const int stride = n_ > 1200 ? (n_ + 1199) / 1200 : 1;
+    const int stride = n_ > kFullSearch ? (n_ + kFullSearch - 1) / kFullSearch : 1;
     for (int a = 0; a < n_; a += stride) {
       for (int b = a + 2; b < n_; b += (b - a < 2 * stride ? 1 : stride)) {
         if (a == 0 && b == n_ - 1) continue;

@@ -171,14 +171,10 @@ bool collar_split(WorkMesh& work, NodeId a, NodeId b, NodeId c, NodeId m) {
   return false;
 }
 
-}  // namespace
-
-bool quadrangulate_by_triangles(const Walk& walk, WorkMesh& work) {
-  if (walk.size() < 4 || walk.size() % 2 != 0) return false;
-  std::vector<Triangle> tris;
-  int diagonals = 0;
-  if (!EarClipper(walk, work).run(tris, diagonals)) return false;
-
+// Turns a triangulation into quads. Triangles are listed so that each
+// diagonal first appears in the triangle that leads to a later one (ear
+// order, or fan order).
+bool triangles_to_quads(const std::vector<Triangle>& tris, int diagonals, WorkMesh& work) {
   // Dual tree: each diagonal joins the two triangles that share it.
   std::vector<std::array<int, 2>> owners(diagonals, {-1, -1});
   for (int t = 0; t < static_cast<int>(tris.size()); ++t)
@@ -230,6 +226,63 @@ bool quadrangulate_by_triangles(const Walk& walk, WorkMesh& work) {
     if (!ok) return false;
   }
   return true;
+}
+
+// A fan of triangles from occurrence v to every other node, if every such
+// diagonal is valid (the walk is star-shaped from v): the usual rescue for
+// slivers, whose ear-clipped triangulations contain flat triangles.
+bool fan_from(const Walk& walk, const WorkMesh& work, int v, std::vector<Triangle>& tris, int& diagonals) {
+  const int n = static_cast<int>(walk.size());
+  auto at = [&](int i) -> const Point& { return work.pts[walk[((i % n) + n) % n]]; };
+  tris.clear();
+  diagonals = 0;
+  for (int k = 2; k <= n - 2; ++k) {
+    const int j = (v + k) % n;
+    if (walk[j] == walk[v]) return false;
+    if (!in_wedge(at(v - 1), at(v), at(v + 1), at(j)) || !in_wedge(at(j - 1), at(j), at(j + 1), at(v))) return false;
+    for (int e = 0; e < n; ++e) {
+      const int f = (e + 1) % n;
+      if (e == v || f == v || e == j || f == j) continue;
+      const NodeId a = walk[e], b = walk[f];
+      if (a == walk[v] || a == walk[j] || b == walk[v] || b == walk[j]) continue;
+      if (segments_intersect(at(v), at(j), work.pts[a], work.pts[b])) return false;
+    }
+  }
+  for (int k = 1; k <= n - 2; ++k) {
+    const int a = (v + k) % n, b = (v + k + 1) % n;
+    if (orient2d(at(v), at(a), at(b)) <= 0) return false;
+    const int first = k == 1 ? -1 : diagonals - 1;   // diagonal v-a (or the loop edge v, v+1)
+    const int last = k == n - 2 ? -1 : diagonals;     // diagonal b-v (or the loop edge v-1, v)
+    tris.push_back({{walk[v], walk[a], walk[b]}, {first, -1, last}});
+    if (last >= 0) ++diagonals;
+  }
+  return true;
+}
+
+void roll_back(WorkMesh& work, std::size_t nodes, std::size_t quads) {
+  work.pts.resize(nodes);
+  work.spacing.resize(nodes);
+  work.fixed.resize(nodes);
+  work.ideal_valence.resize(nodes);
+  work.valence.resize(nodes);
+  work.quads.resize(quads);
+}
+
+}  // namespace
+
+bool quadrangulate_by_triangles(const Walk& walk, WorkMesh& work) {
+  if (walk.size() < 4 || walk.size() % 2 != 0) return false;
+  const std::size_t nodes = work.size(), quads = work.quads.size();
+  std::vector<Triangle> tris;
+  int diagonals = 0;
+  if (EarClipper(walk, work).run(tris, diagonals) && triangles_to_quads(tris, diagonals, work)) return true;
+  roll_back(work, nodes, quads);
+  if (walk.size() > 64) return false;
+  for (int v = 0; v < static_cast<int>(walk.size()); ++v) {
+    if (fan_from(walk, work, v, tris, diagonals) && triangles_to_quads(tris, diagonals, work)) return true;
+    roll_back(work, nodes, quads);
+  }
+  return false;
 }
 
 }  // namespace quadsplit::detail
