@@ -11,6 +11,7 @@
 #include "geometry/wedge.hpp"
 #include "split/six_node.hpp"
 #include "split/split_cost.hpp"
+#include "quadsplit/quality.hpp"
 
 namespace quadsplit::detail {
 namespace {
@@ -27,6 +28,10 @@ constexpr double kMinClearance = 1e-9;
 // along the cut (e.g. between two nearly coincident lines).
 constexpr double kMinHalfArea = 1e-3;
 constexpr double kMinCutAngleRelaxed = 1e-6;
+// A 4-node half becomes a quad and a 6-node half a fixed patch at once:
+// worse than this scaled Jacobian (a corner of about 177 degrees) is taken
+// only in the relaxed last pass.
+constexpr double kMinHalfQuality = 0.05;
 // Loops with more nodes than this try only every k-th node as an end
 // (k = n / kFullSearch), so a split costs O(kFullSearch^2), not O(n^2).
 constexpr int kFullSearch = 1200;
@@ -96,6 +101,7 @@ class SplitSearch {
       allow_corner_cuts_ = pass >= 2;
       min_angle_ = pass == 3 ? kMinCutAngleRelaxed : kMinCutAngle;
       min_half_area_ = pass == 3 ? kMinHalfAreaRelaxed : kMinHalfArea;
+      min_half_quality_ = pass == 3 ? 0.0 : kMinHalfQuality;
       const std::size_t keep = pass == 0 ? 32 : std::size_t{1} << 30;
       std::vector<Scored> cands = best_candidates(keep);
       std::sort(cands.begin(), cands.end());
@@ -235,8 +241,10 @@ class SplitSearch {
     }
     if (size == 4)
       return strictly_convex(pts[0], pts[1], pts[2], pts[3]) &&
-             quad_clearance(pts[0], pts[1], pts[2], pts[3]) > work_.clearance;
-    return resolve_six_node_loop({pts[0], pts[1], pts[2], pts[3], pts[4], pts[5]}, work_.clearance).has_value();
+             quad_clearance(pts[0], pts[1], pts[2], pts[3]) > work_.clearance &&
+             scaled_jacobian({pts[0], pts[1], pts[2], pts[3]}) > min_half_quality_;
+    const auto patch = resolve_six_node_loop({pts[0], pts[1], pts[2], pts[3], pts[4], pts[5]}, work_.clearance);
+    return patch && patch->min_quality > min_half_quality_;
   }
 
   std::optional<int> validate(int a, int b) {
@@ -260,6 +268,7 @@ class SplitSearch {
   bool allow_corner_cuts_ = false;
   double min_angle_ = kMinCutAngle;
   double min_half_area_ = kMinHalfArea;
+  double min_half_quality_ = kMinHalfQuality;
 };
 
 }  // namespace
