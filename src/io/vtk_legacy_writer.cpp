@@ -2,6 +2,7 @@
 // every VTK, ParaView, VisIt and meshio version reads): quads (VTK_QUAD) with
 // the .vtu's cell data (scaled Jacobian, minimum and maximum angle, aspect
 // ratio) and point data (boundary tag of the first boundary edge at a node, -1 if none).
+#include <array>
 #include <cstdint>
 #include <string_view>
 #include <vector>
@@ -36,8 +37,12 @@ void write_vtk_legacy(const QuadMesh& mesh, std::ostream& stream) {
   if (q > 0) {
     out << "CELL_DATA " << q << '\n';
     cell_scalars(out, mesh, "scaled_jacobian", [](const auto& c) { return scaled_jacobian(c); });
-    cell_scalars(out, mesh, "min_angle", [](const auto& c) { return angle_range_deg(c)[0]; });
-    cell_scalars(out, mesh, "max_angle", [](const auto& c) { return angle_range_deg(c)[1]; });
+    std::vector<std::array<double, 2>> angles(q);
+    for (std::size_t i = 0; i < q; ++i) angles[i] = angle_range_deg(quad_points(mesh, i));
+    for (std::size_t k = 0; k < 2; ++k) {
+      out << "SCALARS " << (k == 0 ? "min_angle" : "max_angle") << " double 1\nLOOKUP_TABLE default\n";
+      for (const auto& a : angles) out << a[k] << '\n';
+    }
     cell_scalars(out, mesh, "aspect_ratio", [](const auto& c) { return aspect_ratio(c); });
   }
   if (n > 0) {

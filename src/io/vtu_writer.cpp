@@ -5,6 +5,7 @@
 #include <array>
 #include <bit>
 #include <cstdint>
+#include <cstring>
 #include <string_view>
 #include <vector>
 
@@ -17,7 +18,7 @@ namespace {
 
 constexpr std::uint8_t vtk_quad = 9;
 
-/// Streams bytes as base64 into an OutputBuffer.
+/// Streams bytes as base64 into an OutputBuffer, encoding 1024 groups at a time.
 class Base64 {
  public:
   explicit Base64(detail::OutputBuffer& out) : out_(out) {}
@@ -26,33 +27,46 @@ class Base64 {
 
   template <typename T>
   void raw(const T& value) {
-    const auto* bytes = reinterpret_cast<const unsigned char*>(&value);
-    for (std::size_t i = 0; i < sizeof value; ++i) {
-      group_[pending_++] = bytes[i];
-      if (pending_ == 3) emit(4);
-    }
+    if (pending_ + sizeof value > chunk_.size()) encode_groups();
+    std::memcpy(chunk_.data() + pending_, &value, sizeof value);
+    pending_ += sizeof value;
   }
-  /// Write the last partial group with '=' padding.
+  /// Write everything pending, the last partial group with '=' padding.
   void finish() {
+    encode_groups();
     if (pending_ == 0) return;
     const std::size_t chars = pending_ + 1;
-    for (std::size_t i = pending_; i < 3; ++i) group_[i] = 0;
-    emit(chars);
-    for (std::size_t i = chars; i < 4; ++i) out_ << '=';
-  }
-
- private:
-  void emit(std::size_t chars) {
-    static constexpr char alphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    const unsigned bits = (unsigned{group_[0]} << 16) | (unsigned{group_[1]} << 8) | group_[2];
-    const char text[4] = {alphabet[bits >> 18], alphabet[(bits >> 12) & 63u], alphabet[(bits >> 6) & 63u],
-                          alphabet[bits & 63u]};
+    for (std::size_t i = pending_; i < 3; ++i) chunk_[i] = 0;
+    char text[4];
+    encode(chunk_.data(), text);
     out_.bytes(text, chars);
+    for (std::size_t i = chars; i < 4; ++i) out_ << '=';
     pending_ = 0;
   }
 
+ private:
+  static void encode(const unsigned char* group, char* text) {
+    static constexpr char alphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    const unsigned bits = (unsigned{group[0]} << 16) | (unsigned{group[1]} << 8) | group[2];
+    text[0] = alphabet[bits >> 18];
+    text[1] = alphabet[(bits >> 12) & 63u];
+    text[2] = alphabet[(bits >> 6) & 63u];
+    text[3] = alphabet[bits & 63u];
+  }
+  /// Encodes the whole groups pending; keeps the 0-2 bytes left over.
+  void encode_groups() {
+    const std::size_t groups = pending_ / 3;
+    std::array<char, 4 * chunk_groups> text;
+    for (std::size_t g = 0; g < groups; ++g) encode(chunk_.data() + 3 * g, text.data() + 4 * g);
+    out_.bytes(text.data(), 4 * groups);
+    const std::size_t rest = pending_ - 3 * groups;
+    std::memmove(chunk_.data(), chunk_.data() + 3 * groups, rest);
+    pending_ = rest;
+  }
+
+  static constexpr std::size_t chunk_groups = 1024;
   detail::OutputBuffer& out_;
-  std::array<unsigned char, 3> group_{};
+  std::array<unsigned char, 3 * chunk_groups> chunk_{};
   std::size_t pending_ = 0;
 };
 
@@ -107,8 +121,15 @@ void write_vtu(const QuadMesh& mesh, std::ostream& stream) {
   });
   out << "      </PointData>\n      <CellData Scalars=\"scaled_jacobian\">\n";
   cell_measure(out, mesh, "scaled_jacobian", [](const auto& c) { return scaled_jacobian(c); });
-  cell_measure(out, mesh, "min_angle", [](const auto& c) { return angle_range_deg(c)[0]; });
-  cell_measure(out, mesh, "max_angle", [](const auto& c) { return angle_range_deg(c)[1]; });
+  // Both angle arrays from one computation per quad.
+  std::vector<std::array<double, 2>> angles(mesh.quads.size());
+  for (std::size_t i = 0; i < mesh.quads.size(); ++i) angles[i] = angle_range_deg(quad_points(mesh, i));
+  data_array(out, "Float64", "min_angle", 1, q, 8, [&](Base64& b) {
+    for (const auto& a : angles) b.raw(a[0]);
+  });
+  data_array(out, "Float64", "max_angle", 1, q, 8, [&](Base64& b) {
+    for (const auto& a : angles) b.raw(a[1]);
+  });
   cell_measure(out, mesh, "aspect_ratio", [](const auto& c) { return aspect_ratio(c); });
   out << "      </CellData>\n      <Points>\n";
   data_array(out, "Float64", "Points", 3, 3 * n, 8, [&](Base64& b) {
