@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "quadsplit/json_domain.hpp"
 #include "quadsplit/quadsplit.hpp"
 
 namespace quadsplit::cli {
@@ -41,8 +42,9 @@ CLI::App* add_check_command(CLI::App& app, CheckCommand& cmd) {
       "check", "Read a quad mesh (.msh 4.1/2.2, .vtu, .inp), check it and print its quality.");
   check->add_option("MESH", cmd.mesh, "mesh file: Gmsh .msh (4.1 or 2.2, ASCII or binary), VTK .vtu or Abaqus .inp")
       ->required();
-  check->add_option("--poly", cmd.poly, "also check against this domain (.poly): nodes, edges, boundary, area");
-  check->add_option("--size", cmd.size, "the --size the mesh was made with, to read --poly the same way")
+  check->add_option("--poly,--domain", cmd.poly,
+                    "also check against this domain (.poly or .json): nodes, edges, boundary, area");
+  check->add_option("--size", cmd.size, "the --size the mesh was made with, to read the domain the same way")
       ->check(CLI::PositiveNumber);
   check->add_option("--report", cmd.report, "write the validity, problems and quality as JSON");
   return check;
@@ -54,7 +56,7 @@ int run_check(const CheckCommand& cmd) {
   Domain domain;
   try {
     mesh = read_mesh(cmd.mesh, &info);
-    if (!cmd.poly.empty()) domain = read_poly(cmd.poly, PolyReadOptions{cmd.size});
+    if (!cmd.poly.empty()) domain = read_domain(cmd.poly, cmd.size);
   } catch (const std::exception& e) {
     std::cerr << "quadsplit: error: " << one_line(e.what()) << '\n';
     return 2;
