@@ -27,8 +27,9 @@ struct MeshOptions {
   CostWeights weights;
   int smooth_sweeps = 10;     ///< Laplacian sweeps; 0 skips smoothing
   double relaxation = 1.0;    ///< SOR factor of each smoothing move (0, 2)
-  int threads = 0;            ///< 0 = every core; the result never depends on it
-  double growth = 1.05;       ///< reserved: grading limit of nodes on splitting lines
+  /// Worker threads, 0 = every core. The result never depends on it; the
+  /// splitting is sequential today, so this is accepted and validated only.
+  int threads = 0;
 };
 
 /// A mesh edge with the tag of the input edge it came from.
