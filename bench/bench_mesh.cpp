@@ -5,6 +5,8 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <filesystem>
+#include <string>
 
 #include "quadsplit/quadsplit.hpp"
 
@@ -75,7 +77,9 @@ BENCHMARK(BM_MeshSquareNoSmoothing)->Arg(100)->Arg(250)->Unit(benchmark::kMillis
 
 void BM_WriteMsh(benchmark::State& state) {
   const quadsplit::QuadMesh m = quadsplit::mesh(square(static_cast<int>(state.range(0))));
-  for (auto _ : state) quadsplit::write_mesh(m, "bench_out.msh", quadsplit::MeshFormat::Msh41);
+  const std::string path = (std::filesystem::temp_directory_path() / "quadsplit_bench_out.msh").string();
+  for (auto _ : state) quadsplit::write_mesh(m, path, quadsplit::MeshFormat::Msh41);
+  std::filesystem::remove(path);
   state.counters["quads"] = static_cast<double>(m.quads.size());
 }
 BENCHMARK(BM_WriteMsh)->Arg(250)->Unit(benchmark::kMillisecond);
