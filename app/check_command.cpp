@@ -35,6 +35,24 @@ nlohmann::ordered_json histogram_json(const Histogram& h) {
   return {{"min", h.min}, {"max", h.max}, {"counts", h.counts}, {"below", h.below}, {"above", h.above}};
 }
 
+/// A mesh whose quads all run clockwise (a consistent orientation, the plane
+/// seen from below) is checked with every quad and boundary edge reversed, so
+/// the measures are those of its counter-clockwise twin. Returns whether it was.
+bool reverse_if_all_clockwise(QuadMesh& mesh) {
+  if (mesh.quads.empty()) return false;
+  for (const auto& q : mesh.quads) {
+    const Point& a = mesh.nodes[q[0]];
+    const Point& b = mesh.nodes[q[1]];
+    const Point& c = mesh.nodes[q[2]];
+    const Point& d = mesh.nodes[q[3]];
+    const double twice_area = (c.x - a.x) * (d.y - b.y) - (c.y - a.y) * (d.x - b.x);
+    if (!(twice_area < 0.0)) return false;
+  }
+  for (auto& q : mesh.quads) std::swap(q[1], q[3]);
+  for (TaggedEdge& e : mesh.boundary_edges) std::swap(e.a, e.b);
+  return true;
+}
+
 }  // namespace
 
 CLI::App* add_check_command(CLI::App& app, CheckCommand& cmd) {
@@ -62,6 +80,7 @@ int run_check(const CheckCommand& cmd) {
     return 2;
   }
   for (const std::string& w : info.warnings) std::cerr << "quadsplit: warning: " << cmd.mesh << ": " << w << '\n';
+  const bool mirrored = reverse_if_all_clockwise(mesh);
 
   CheckReport report = cmd.poly.empty() ? check_mesh(mesh) : check_mesh(mesh, domain);
   if (info.other_cells > 0) {
@@ -78,6 +97,7 @@ int run_check(const CheckCommand& cmd) {
             << " quads, " << mesh.boundary_edges.size() << " boundary edges";
   if (info.unused_nodes > 0) std::cout << " (" << info.unused_nodes << " nodes used by no quad ignored)";
   std::cout << '\n';
+  if (mirrored) std::cout << "note: every quad runs clockwise; checked with the orientation reversed\n";
   if (valid) {
     std::cout << "valid: yes" << (cmd.poly.empty() ? "" : " (and matches " + cmd.poly + ")") << '\n';
   } else {
@@ -110,6 +130,7 @@ int run_check(const CheckCommand& cmd) {
     json["mesh"] = cmd.mesh;
     json["format"] = info.format;
     json["valid"] = valid;
+    json["orientation_reversed"] = mirrored;
     json["problems"] = report.problems;
     json["nodes"] = mesh.nodes.size();
     json["quads"] = mesh.quads.size();

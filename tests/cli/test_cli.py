@@ -254,6 +254,18 @@ def check_command(exe, folder):
     r = run(exe, folder, "check", "out/bad.msh")
     check(r.returncode == 1 and "clockwise quad" in r.stdout, f"check invalid: {r.returncode} {r.stdout!r}")
 
+    # Every quad clockwise: a consistent orientation, checked reversed.
+    with open(os.path.join(folder, "out/q_22.msh")) as f:
+        text = f.read().splitlines()
+    for i, line in enumerate(text):
+        parts = line.split()
+        if len(parts) == 9 and parts[1] == "3":
+            text[i] = " ".join(parts[:5] + parts[5:][::-1])
+    with open(os.path.join(folder, "out/mirrored.msh"), "w") as f:
+        f.write("\n".join(text) + "\n")
+    r = run(exe, folder, "check", "out/mirrored.msh", "--poly", "square.poly", "--size", "0.1")
+    check(r.returncode == 0 and "orientation reversed" in r.stdout, f"check all clockwise: {r.returncode} {r.stdout!r}")
+
     # Unreadable: exit 2, one error line.
     with open(os.path.join(folder, "out/broken.vtu"), "w") as f:
         f.write("<VTKFile type=\"UnstructuredGrid\"><Piece NumberOfPoints=\"3\">")
