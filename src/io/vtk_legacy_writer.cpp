@@ -1,7 +1,7 @@
 // Legacy VTK writer (ASCII, "DataFile Version 4.2", the classic CELLS layout
 // every VTK, ParaView, VisIt and meshio version reads): quads (VTK_QUAD) with
 // the .vtu's cell data (scaled Jacobian, minimum and maximum angle, aspect
-// ratio) and point data (boundary tag of the first boundary edge at a node, -1 if none).
+// ratio; the first as SCALARS, the others as FIELD arrays) and point data (boundary tag of the first boundary edge at a node, -1 if none).
 #include <array>
 #include <cstdint>
 #include <string_view>
@@ -37,13 +37,17 @@ void write_vtk_legacy(const QuadMesh& mesh, std::ostream& stream) {
   if (q > 0) {
     out << "CELL_DATA " << q << '\n';
     cell_scalars(out, mesh, "scaled_jacobian", [](const auto& c) { return scaled_jacobian(c); });
+    // The other measures as FIELD arrays: VTK's legacy reader skips every
+    // SCALARS section after the first unless asked to read them all.
     std::vector<std::array<double, 2>> angles(q);
     for (std::size_t i = 0; i < q; ++i) angles[i] = angle_range_deg(quad_points(mesh, i));
+    out << "FIELD FieldData 3\n";
     for (std::size_t k = 0; k < 2; ++k) {
-      out << "SCALARS " << (k == 0 ? "min_angle" : "max_angle") << " double 1\nLOOKUP_TABLE default\n";
+      out << (k == 0 ? "min_angle" : "max_angle") << " 1 " << q << " double\n";
       for (const auto& a : angles) out << a[k] << '\n';
     }
-    cell_scalars(out, mesh, "aspect_ratio", [](const auto& c) { return aspect_ratio(c); });
+    out << "aspect_ratio 1 " << q << " double\n";
+    for (std::size_t i = 0; i < q; ++i) out << aspect_ratio(quad_points(mesh, i)) << '\n';
   }
   if (n > 0) {
     std::vector<std::int32_t> tags(n, -1);

@@ -318,7 +318,6 @@ class VtkLegacy(unittest.TestCase):
         errors = []
         reader.AddObserver("ErrorEvent", lambda *args: errors.append(args))
         reader.SetFileName(path("grid", ".vtk"))
-        reader.ReadAllScalarsOn()
         reader.Update()
         self.assertEqual(errors, [])
         grid = reader.GetOutput()
@@ -335,6 +334,17 @@ class VtkLegacy(unittest.TestCase):
         np.testing.assert_allclose([ours.GetValue(i) for i in range(want["quads"])],
                                    [theirs.GetValue(i) for i in range(want["quads"])], rtol=0, atol=1e-9)
         self.assertIsNotNone(grid.GetPointData().GetArray("boundary_tag"))
+        # Every cell array is read with the reader's defaults.
+        cells = grid.GetCellData()
+        self.assertEqual(sorted(cells.GetArrayName(i) for i in range(cells.GetNumberOfArrays())),
+                         ["aspect_ratio", "max_angle", "min_angle", "scaled_jacobian"])
+        for name, measure in (("min_angle", "MinAngle"), ("max_angle", "MaxAngle"), ("aspect_ratio", "EdgeRatio")):
+            quality.SetQuadQualityMeasure(getattr(vtk, "VTK_QUALITY_" + {"MinAngle": "MIN_ANGLE", "MaxAngle": "MAX_ANGLE", "EdgeRatio": "EDGE_RATIO"}[measure]))
+            quality.Update()
+            theirs = quality.GetOutput().GetCellData().GetArray("Quality")
+            np.testing.assert_allclose([cells.GetArray(name).GetValue(i) for i in range(want["quads"])],
+                                       [theirs.GetValue(i) for i in range(want["quads"])], rtol=0, atol=1e-9,
+                                       err_msg=name)
 
 
 class Png(unittest.TestCase):
