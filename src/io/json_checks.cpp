@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <unordered_map>
 
@@ -116,7 +117,7 @@ Point meeting_point(const Point& a, const Point& b, const Point& c, const Point&
   const std::string pa = piece_pointer(ca, ca.edge_piece[g.edge_in_chain[e]]);
   const std::string pb = piece_pointer(cb, cb.edge_piece[g.edge_in_chain[f]]);
   const std::string how = overlap ? " overlap" : " cross";
-  const std::string near = " near " + format_point(at);
+  const std::string near = " near " + approx_point(at);
   if (&ca == &cb) {
     if (ca.loop)
       fail(pb, ca.pointer + " intersects itself: " + (pa == pb ? pa + " crosses itself" : pa + " and " + pb + how) + near +
@@ -209,7 +210,7 @@ void check_nesting(const std::vector<DiscreteChain>& chains, const DiscreteGraph
     const bool in_outer = std::find(where.inside.begin(), where.inside.end(), 0) != where.inside.end();
     if (!in_outer)
       fail(chains[c].pointer, chain_role(chains[c]) + " lies outside the outer boundary " + chains[0].pointer +
-                                  " near " + format_point(probe) + "; leaders must run inside the domain");
+                                  " near " + approx_point(probe) + "; leaders must run inside the domain");
     for (int other : where.inside)
       if (other != 0)
         fail(chains[c].pointer, chain_role(chains[c]) + " lies inside " + chain_role(chains[other]) + " near " +
@@ -218,6 +219,19 @@ void check_nesting(const std::vector<DiscreteChain>& chains, const DiscreteGraph
 }
 
 }  // namespace
+
+std::string approx(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", value);
+  return buffer;
+}
+
+std::string approx_point(const Point& p) {
+  // Built by appending: GCC 12 reports a false -Wrestrict for "(" + string.
+  std::string text("(");
+  text.append(approx(p.x)).append(", ").append(approx(p.y)).push_back(')');
+  return text;
+}
 
 DiscreteGraph build_discrete_graph(const std::vector<DiscreteChain>& chains) {
   DiscreteGraph g;

@@ -55,4 +55,8 @@ struct Unit {
 /// the chains and counts when the fixed counts leave a face odd.
 void make_faces_even(const std::vector<DiscreteChain>& chains, const DiscreteGraph& graph, std::vector<Unit>& units);
 
+/// A measured value (a gap, a tolerance, a crossing point) to 6 digits.
+std::string approx(double value);
+std::string approx_point(const Point& p);
+
 }  // namespace quadsplit::detail::json

@@ -42,6 +42,11 @@ constexpr double kMaxCoordinate = 1e150;    // so the exact predicates cannot ov
 constexpr double kMaxSamples = 2e7;         // size-field samples along all pieces
 constexpr std::size_t kMaxNameLength = 64;
 constexpr int kLineSourcePoints = 64;       // point sources a line source becomes, at most
+// The finest sizes the mesher resolves, relative to the domain's bounding-box
+// diagonal: boundary edges (its clearance is 4e-9) and size sources (whose
+// grading multiplies the quads near them).
+constexpr double kMinBoundarySize = 1e-7;
+constexpr double kMinSourceSize = 1e-5;
 
 [[noreturn]] void fail(const std::string& pointer, const std::string& message) { throw InputError(message, pointer); }
 
@@ -337,6 +342,8 @@ class Discretizer {
   bool snap(int slot, int own_chain, bool to_loops);
   void choose_laws();
   void estimate_and_count();
+  double domain_area() const;
+  void check_fine_sizes();
   void check_quads(double boundary_edges, double loop_length);
   std::vector<DiscreteChain> discretize_chains();
   std::vector<Point> piece_nodes(const PieceState& p, std::vector<int>* edge_units);
@@ -351,6 +358,7 @@ class Discretizer {
   double tol_ = 0.0, diag_ = 0.0;
   Point lo_, hi_;
   double default_size_ = 0.0;
+  double area_ = 0.0;
   std::string default_pointer_;  // "/size", or "" for DiscretizeOptions::size
 };
 
@@ -458,7 +466,7 @@ void Discretizer::chain_pieces(ChainState& chain) {
     return p.reversed ? p.curve.start() : p.curve.end();
   };
   const auto ptr = [&](std::size_t k) { return pieces_[chain.pieces[k]].pointer; };
-  const std::string tolerance = " (tolerance " + format_number(tol_) + ")";
+  const std::string tolerance = " (tolerance " + approx(tol_) + ")";
   if (m >= 2) {
     // Orient the first piece towards the second, then each piece on from the last.
     PieceState& first = pieces_[chain.pieces[0]];
@@ -471,7 +479,7 @@ void Discretizer::chain_pieces(ChainState& chain) {
         first.reversed = true;
       } else {
         const double gap = std::min(near_second(first.curve.end()), near_second(first.curve.start()));
-        fail(ptr(1), ptr(0) + " and " + ptr(1) + " do not meet: their nearest ends are " + format_number(gap) +
+        fail(ptr(1), ptr(0) + " and " + ptr(1) + " do not meet: their nearest ends are " + approx(gap) +
                          " apart" + tolerance + "; the pieces of a " + (chain.loop ? "loop" : "leader") +
                          " must follow each other end to end, so make those points the same");
       }
@@ -487,7 +495,7 @@ void Discretizer::chain_pieces(ChainState& chain) {
       const Point& near = distance(at, p.curve.start()) <= distance(at, p.curve.end()) ? p.curve.start() : p.curve.end();
       fail(ptr(k), std::string(chain.loop ? "the loop " : "the leader ") + chain.pointer + " is broken: " + ptr(k - 1) +
                        " ends at " + format_point(at) + " but the nearest end of " + ptr(k) + " is " +
-                       format_point(near) + ", " + format_number(distance(at, near)) + " away" + tolerance +
+                       format_point(near) + ", " + approx(distance(at, near)) + " away" + tolerance +
                        "; make these points the same (or reorder the pieces)");
     }
   }
@@ -495,7 +503,7 @@ void Discretizer::chain_pieces(ChainState& chain) {
   if (chain.loop && closing > tol_)
     fail(ptr(m - 1), "the loop " + chain.pointer + " is not closed: " + ptr(m - 1) + " ends at " +
                          format_point(end_of(m - 1)) + " but the loop starts at " + format_point(start_of(0)) + " (" +
-                         ptr(0) + "), a gap of " + format_number(closing) + tolerance +
+                         ptr(0) + "), a gap of " + approx(closing) + tolerance +
                          "; end the last piece where the first begins");
   if (!chain.loop && closing <= tol_)
     fail(chain.pointer, "the leader ends where it starts, at " + format_point(start_of(0)) +
@@ -643,7 +651,7 @@ void Discretizer::choose_laws() {
       s = next;
       inv = inv_next;
       if (++samples > kMaxSamples)
-        fail(p.size_pointer.empty() ? std::string("/size_sources") : p.size_pointer,
+        fail("/size_sources",
              "the size sources ask for too many boundary nodes (over " + count_text(kMaxSamples) +
                  " size samples along the pieces); use larger source sizes or growth rates");
     }
@@ -727,7 +735,8 @@ void Discretizer::estimate_and_count() {
 
 /// Refuses sizes that would give more than 2^31 quads: the domain's area over
 /// the square of the mean boundary spacing, plus what each size source adds.
-void Discretizer::check_quads(double boundary_edges, double loop_length) {
+/// Area inside the outer loop and outside the holes, from the curves' samples.
+double Discretizer::domain_area() const {
   double area = 0.0;
   for (const ChainState& chain : chains_) {
     if (!chain.loop) continue;
@@ -751,7 +760,35 @@ void Discretizer::check_quads(double boundary_edges, double loop_length) {
     twice += prev.x * first.y - prev.y * first.x;
     area += (chain.index == 0 ? 0.5 : -0.5) * std::fabs(twice);
   }
-  area = std::max(area, 0.0);
+  return std::max(area, 0.0);
+}
+
+/// Sizes finer than the mesher resolves are refused before anything is sampled.
+void Discretizer::check_fine_sizes() {
+  const double boundary_floor = kMinBoundarySize * diag_, source_floor = kMinSourceSize * diag_;
+  const auto check = [&](double h, const std::string& pointer, double floor, const char* what) {
+    if (h > 0.0 && h < floor)
+      fail(pointer, std::string(what) + " " + format_number(h) + " is below " + approx(floor) + " (" +
+                        approx(floor / diag_) + " of the domain's extent " + approx(diag_) +
+                        "), finer than the mesher resolves; use a larger size" + (pointer.empty() ? " (--size)" : ""));
+  };
+  for (const ChainState& chain : chains_) {
+    check(chain.size, chain.pointer + "/size", boundary_floor, "the size");
+    for (int i : chain.pieces) {
+      const PieceState& p = pieces_[i];
+      const bool graded = p.spec->size_end > 0.0;
+      check(p.spec->size, p.pointer + (graded ? "/size/0" : "/size"), boundary_floor, "the size");
+      check(p.spec->size_end, p.pointer + "/size/1", boundary_floor, "the size");
+    }
+  }
+  check(default_size_, default_pointer_, boundary_floor, "the default size");
+  for (std::size_t k = 0; k < domain_.size_sources.size(); ++k)
+    check(domain_.size_sources[k].size, "/size_sources/" + std::to_string(k) + "/size", source_floor,
+          "the size source's size");
+}
+
+void Discretizer::check_quads(double boundary_edges, double loop_length) {
+  const double area = area_;
   double quads = loop_length > 0.0 ? area * (boundary_edges / loop_length) * (boundary_edges / loop_length) : 0.0;
   std::string blame = "the boundary sizes";
   std::string where = default_pointer_;
@@ -897,6 +934,9 @@ Domain Discretizer::run() {
   validate();
   build_chains();
   snap_leader_ends();
+  area_ = domain_area();
+  check_fine_sizes();
+  check_quads(0.0, 0.0);  // the size sources alone, before any sampling
   choose_laws();
   estimate_and_count();
   std::vector<DiscreteChain> chains = discretize_chains();
