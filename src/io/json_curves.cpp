@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "geometry/predicates.hpp"
+
 namespace quadsplit::detail::json {
 namespace {
 
@@ -264,7 +266,7 @@ Point Curve::at(double s) const {
   return start_;
 }
 
-double Curve::closest(const Point& p, double* dist) const {
+double Curve::closest(const Point& p, double* dist, Point* nearest) const {
   std::size_t best = 0;
   double best_d = INFINITY, best_t = 0.0;
   for (std::size_t i = 0; i + 1 < sample_p_.size(); ++i) {
@@ -279,6 +281,11 @@ double Curve::closest(const Point& p, double* dist) const {
   double s = sample_s_[best] + (sample_s_[best + 1] - sample_s_[best]) * best_t;
   if (kind_ == Kind::Polyline) {
     if (dist) *dist = best_d;
+    if (nearest) {
+      const Point& a = sample_p_[best];
+      const Point& b = sample_p_[best + 1];
+      *nearest = on_segment(p, a, b) ? p : lerp(a, b, best_t);
+    }
     return s;
   }
   // Golden-section search on the true curve around the sample segment.
@@ -309,6 +316,7 @@ double Curve::closest(const Point& p, double* dist) const {
     best_d = d;
   }
   if (dist) *dist = best_d;
+  if (nearest) *nearest = at(s);
   return s;
 }
 

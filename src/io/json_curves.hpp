@@ -40,8 +40,10 @@ class Curve {
   const std::vector<Point>& samples() const { return sample_p_; }
   const std::vector<double>& sample_positions() const { return sample_s_; }
 
-  /// Arc length of the point of the curve nearest to p; *distance receives the distance.
-  double closest(const Point& p, double* distance) const;
+  /// Arc length of the point of the curve nearest to p; *distance receives
+  /// the distance and *nearest (if given) the point (on a polyline: p itself
+  /// if it lies exactly on it, else its projection).
+  double closest(const Point& p, double* distance, Point* nearest = nullptr) const;
 
  private:
   enum class Kind { Polyline, Arc, Spline };

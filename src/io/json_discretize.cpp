@@ -107,7 +107,8 @@ void validate_piece(const CurvePiece& p, const std::string& ptr, bool in_loop, s
   const std::size_t n = p.points.size();
   const auto need_points = [&](std::size_t at_least, std::size_t at_most, const std::string& hint) {
     if (n < at_least || n > at_most)
-      fail(ptr + "/points", "a " + kind + " needs " + hint + ", got " + std::to_string(n) + " points");
+      fail(ptr + "/points", (p.kind == PieceKind::Arc ? "an " : "a ") + kind + " needs " + hint + ", got " +
+                                std::to_string(n) + " points");
   };
   switch (p.kind) {
     case PieceKind::Line: need_points(2, 2, "exactly 2 points [[x0, y0], [x1, y1]] (use a polyline for more)"); break;
@@ -540,21 +541,23 @@ bool Discretizer::snap(int slot, int own_chain, bool to_loops) {
   const Point at = slots_.at(slot);
   int best = -1;
   double best_d = INFINITY, best_s = 0.0;
+  Point on;
   for (std::size_t i = 0; i < pieces_.size(); ++i) {
     const PieceState& p = pieces_[i];
     if (p.chain == own_chain || chains_[p.chain].loop != to_loops) continue;
     if (at.x < p.lo.x - tol_ || at.x > p.hi.x + tol_ || at.y < p.lo.y - tol_ || at.y > p.hi.y + tol_) continue;
     double d = INFINITY;
-    const double s = p.curve.closest(at, &d);
+    Point nearest;
+    const double s = p.curve.closest(at, &d, &nearest);
     if (d < best_d) {
       best_d = d;
       best = static_cast<int>(i);
       best_s = s;
+      on = nearest;
     }
   }
   if (best < 0 || best_d > tol_) return false;
   PieceState& p = pieces_[best];
-  const Point on = p.curve.at(best_s);
   for (const auto& [s, other] : p.forced)
     if (distance(slots_.at(other), on) <= tol_ || distance(slots_.at(other), at) <= tol_) {
       slots_.merge(slot, other);
