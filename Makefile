@@ -4,15 +4,12 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps demo-deps test-deps build demo test bench clean
+.PHONY: all deps test-deps build demo test bench clean
 
 all: build
 
 deps:
 	@scripts/install-deps.sh build
-
-demo-deps:
-	@scripts/install-deps.sh demo
 
 test-deps:
 	@scripts/install-deps.sh test
@@ -23,7 +20,7 @@ $(BUILD)/CMakeCache.txt:
 build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
-demo: demo-deps build
+demo: build
 	@scripts/demo.sh $(BUILD)
 
 test: test-deps build

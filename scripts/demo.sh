@@ -9,9 +9,7 @@ example=$root/examples/plate_two_holes.poly
 "$root/$build/quadsplit" mesh "$example" -o "$out/demo.msh" --report "$out/demo_report.json"
 "$root/$build/quadsplit" mesh "$example" -o "$out/demo.svg"
 "$root/$build/quadsplit" mesh "$example" -o "$out/demo.vtu"
-if command -v rsvg-convert >/dev/null 2>&1; then
-  rsvg-convert -w 1000 "$out/demo.svg" -o "$out/demo.png"
-fi
+"$root/$build/quadsplit" mesh "$example" -o "$out/demo.png"
 echo
 echo "quality summary ($out/demo_report.json):"
 cat "$out/demo_report.json"

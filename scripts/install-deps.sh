@@ -1,7 +1,6 @@
 #!/usr/bin/env bash
 # Install the Debian packages quadsplit needs, only those that are missing.
 #   install-deps.sh build   compilers, CMake and libraries
-#   install-deps.sh demo    the above plus rsvg-convert (PNG pictures)
 #   install-deps.sh test    the above plus the real readers used by the tests
 set -euo pipefail
 build_pkgs=(g++ cmake ninja-build pkg-config libgtest-dev libgmock-dev libbenchmark-dev libcairo2-dev
@@ -9,7 +8,6 @@ build_pkgs=(g++ cmake ninja-build pkg-config libgtest-dev libgmock-dev libbenchm
 test_pkgs=(python3 python3-numpy python3-scipy python3-meshio python3-gmsh python3-vtk9 librsvg2-bin)
 want=("${build_pkgs[@]}")
 case "${1:-build}" in
-  demo) want+=(librsvg2-bin) ;;
   test) want+=("${test_pkgs[@]}") ;;
 esac
 missing=()
