@@ -4,6 +4,7 @@ project(quadsplit VERSION 0.1.0 LANGUAGES CXX)
 option(QUADSPLIT_WERROR "Treat compiler warnings as errors" ON)
 option(QUADSPLIT_BUILD_TESTS "Build the test suite" ON)
 option(QUADSPLIT_BUILD_BENCH "Build the benchmarks" ON)
+option(QUADSPLIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -18,6 +19,11 @@ add_library(quadsplit_warnings INTERFACE)
 target_compile_options(quadsplit_warnings INTERFACE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>
   $<$<AND:$<BOOL:${QUADSPLIT_WERROR}>,$<CXX_COMPILER_ID:GNU,Clang>>:-Werror>)
+if(QUADSPLIT_SANITIZE)
+  target_compile_options(quadsplit_warnings INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(quadsplit_warnings INTERFACE -fsanitize=address,undefined)
+endif()
 
 add_library(quadsplit)
 target_compile_features(quadsplit PUBLIC cxx_std_20)
