@@ -21,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "geometry/predicates.hpp"
 #include "io/json_curves.hpp"
 #include "io/json_text.hpp"
@@ -954,6 +956,37 @@ TEST(JsonExamples, EveryExampleFollowsTheSchemasKeys) {
     std::stringstream text;
     text << in.rdbuf();
     EXPECT_NO_THROW(parse_json_domain(text.str(), file.string())) << file;
+  }
+}
+
+TEST(JsonExamples, SchemaListsTheKeysTheReaderAccepts) {
+  // docs/domain.schema.json and the reader agree on every object's keys: the
+  // reader's "valid keys here" list for an unknown key is the schema's.
+  std::ifstream in(fs::path(QUADSPLIT_TEST_DATA) / ".." / ".." / "docs" / "domain.schema.json");
+  const nlohmann::json schema = nlohmann::json::parse(in);
+  const auto keys_of = [](const nlohmann::json& properties) {
+    std::set<std::string> keys;
+    for (auto it = properties.begin(); it != properties.end(); ++it) keys.insert(it.key());
+    return keys;
+  };
+  const auto reader_keys = [](const std::string& message) {
+    std::set<std::string> keys;
+    const std::size_t open = message.find("(valid keys here: ");
+    if (open == std::string::npos) return keys;
+    std::string list = message.substr(open + 18, message.find(')', open) - open - 18);
+    std::stringstream items(list);
+    for (std::string key; std::getline(items, key, ',');) keys.insert(key.substr(key.find_first_not_of(' ')));
+    return keys;
+  };
+  const std::string bad = "\"zzzzzzzzzzzz\": 1";
+  EXPECT_EQ(reader_keys(error_of("{" + bad + ", \"loops\": []}")), keys_of(schema["properties"]));
+  EXPECT_EQ(reader_keys(error_of(doc("{" + bad + "}"))), keys_of(schema["$defs"]["chain"]["properties"]));
+  EXPECT_EQ(reader_keys(error_of(doc(square_loop(), "\"size_sources\": [{" + bad + "}]"))),
+            keys_of(schema["$defs"]["size_source"]["properties"]));
+  for (const char* type : {"line", "polyline", "arc", "circle", "spline"}) {
+    const std::string piece = "{\"type\": \"" + std::string(type) + "\", " + bad + "}";
+    EXPECT_EQ(reader_keys(error_of(doc("{\"pieces\": [" + piece + "]}"))), keys_of(schema["$defs"][type]["properties"]))
+        << type;
   }
 }
 
