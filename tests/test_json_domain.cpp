@@ -78,6 +78,12 @@ std::string error_of(const std::string& text, const DiscretizeOptions& options =
   return ::testing::AssertionSuccess();
 }
 
+double seconds_of(const std::function<void()>& f) {
+  const auto start = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 double length(const Point& a, const Point& b) { return std::hypot(b.x - a.x, b.y - a.y); }
 
 /// Edge lengths of a loop.
@@ -511,6 +517,14 @@ TEST(JsonDomainErrors, RepeatedKey) {
   EXPECT_TRUE(Contains(e, "\"radius\" appears twice"));
 }
 
+TEST(JsonDomainErrors, NestedTooDeep) {
+  std::string e;
+  const double s = seconds_of([&] { e = error_of(std::string(200000, '[') + std::string(200000, ']')); });
+  EXPECT_TRUE(IsAt(e, "1:65"));
+  EXPECT_TRUE(Contains(e, "nested more than 64 deep"));
+  EXPECT_LT(s, 0.5);
+}
+
 TEST(JsonDomainErrors, TopLevelNotAnObject) {
   const std::string e = error_of("[1, 2]");
   EXPECT_TRUE(Contains(e, "test.json: the top level must be an object"));
@@ -825,12 +839,6 @@ TEST(JsonDomainErrors, LeaderTouchingALoopInItsMiddle) {
 
 // ---------------------------------------------------------------------------
 // Errors: sizes too small, refused fast.
-
-double seconds_of(const std::function<void()>& f) {
-  const auto start = std::chrono::steady_clock::now();
-  f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 TEST(JsonDomainErrors, TooManyBoundaryNodes) {
   std::string e;

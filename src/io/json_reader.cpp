@@ -305,6 +305,11 @@ CurveDomain domain_of(const Json& root) {
 }
 
 Json parse_text(const std::string& text, const std::string& file) {
+  constexpr int kMaxDepth = 64;  // a domain nests 5 deep; this keeps every scan linear
+  if (const auto deep = detail::json::find_too_deep(text, kMaxDepth))
+    throw InputError("arrays and objects are nested more than " + std::to_string(kMaxDepth) +
+                         " deep here; a domain file nests at most 5 levels, so check the brackets",
+                     file + ":" + detail::json::line_column(text, *deep));
   if (const auto number = detail::json::find_overflowing_number(text))
     throw InputError("the number " + number->second.substr(0, 40) +
                          " is too large for a double (not finite); give a finite value",

@@ -311,6 +311,26 @@ std::optional<std::pair<std::size_t, std::string>> find_overflowing_number(std::
   }
 }
 
+std::optional<std::size_t> find_too_deep(std::string_view text, int limit) {
+  Scanner scan(text);
+  int depth = 0;
+  for (;;) {
+    scan.skip_blanks();
+    if (scan.at_end()) return std::nullopt;
+    const char c = scan.peek();
+    if (c == '"') {
+      scan.read_string();
+      continue;
+    }
+    if (c == '[' || c == '{') {
+      if (++depth > limit) return scan.pos();
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+    scan.advance();
+  }
+}
+
 std::size_t edit_distance(std::string_view a, std::string_view b) {
   std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;

@@ -33,6 +33,9 @@ std::optional<RepeatedKey> find_repeated_key(std::string_view text);
 /// (byte offset, literal).
 std::optional<std::pair<std::size_t, std::string>> find_overflowing_number(std::string_view text);
 
+/// Byte offset of the first '[' or '{' nested deeper than `limit`, if any.
+std::optional<std::size_t> find_too_deep(std::string_view text, int limit);
+
 /// Levenshtein distance between a and b (case-insensitive).
 std::size_t edit_distance(std::string_view a, std::string_view b);
 
