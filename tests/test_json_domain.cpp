@@ -441,6 +441,25 @@ TEST(JsonDomain, EveryPartCutByALeaderIsEven) {
   }
 }
 
+TEST(JsonDomain, FixedCountsMoveAnEdgeBetweenParts) {
+  // Two leaders cut the plate into a top and a bottom part. The fixed sides
+  // of 3 edges are cut at the leaders into 2 + 1 each, which leaves both
+  // parts odd (15 edges); moving one edge of the right side across the
+  // leader makes them 14 and 16 while every side keeps its count.
+  const Domain d = read(doc(R"({"pieces": [
+      {"type": "line", "points": [[0, 0], [4, 0]], "nodes": 4},
+      {"type": "line", "points": [[4, 0], [4, 2]], "nodes": 3},
+      {"type": "line", "points": [[4, 2], [0, 2]], "nodes": 4},
+      {"type": "line", "points": [[0, 2], [0, 0]], "nodes": 3}]},
+    {"pieces": [{"type": "polyline", "points": [[1.5, 0.5], [2.5, 0.5], [2.5, 1.5], [1.5, 1.5], [1.5, 0.5]], "nodes": 8}]})",
+                            R"("leaders": [
+      {"pieces": [{"type": "line", "points": [[2.5, 1], [4, 1]], "nodes": 2}]},
+      {"pieces": [{"type": "line", "points": [[1.5, 1], [0, 1]], "nodes": 2}]}])"));
+  EXPECT_EQ(d.loops[0].nodes.size(), 14u);
+  EXPECT_EQ(d.loops[1].nodes.size(), 8u);
+  EXPECT_TRUE(check_mesh(mesh(d), d).ok());
+}
+
 TEST(JsonDomain, OddHoleAndOddOuterLoopAreEvenTogether) {
   // 5 + 7 fixed edges: each loop is odd, the region is even and meshes.
   const Domain d = read(doc(R"({"pieces": [{"type": "circle", "center": [0, 0], "radius": 1, "nodes": 7}]},

@@ -46,13 +46,15 @@ struct Unit {
   bool fixed = false;   ///< its piece has a fixed node count
   double wanted = 1.0;  ///< real-valued edge count its sizes ask for
   int count = 1;        ///< edges now
+  int next = -1;        ///< fixed piece: its following unit (an edge may move between them)
 };
 
-/// Changes the counts of free units so that every face of the domain (the
-/// walks of loop and leader edges around it, leader edges on both sides,
-/// holes inside it included) has an even edge count, bumping the units where
-/// a change of one edge harms their spacing least. Throws InputError naming
-/// the chains and counts when the fixed counts leave a face odd.
+/// Changes the counts of units so that every face of the domain (the walks
+/// of loop and leader edges around it, leader edges on both sides, holes
+/// inside it included) has an even edge count: a free unit may gain or lose
+/// an edge, and an edge may move between neighbouring units of a fixed piece
+/// (keeping its total), wherever that harms the spacing least. Throws
+/// InputError naming the chains and counts when no such change can fix a face.
 void make_faces_even(const std::vector<DiscreteChain>& chains, const DiscreteGraph& graph, std::vector<Unit>& units);
 
 /// A measured value (a gap, a tolerance, a crossing point) to 6 digits.

@@ -729,6 +729,7 @@ void Discretizer::estimate_and_count() {
       for (std::size_t k = 0; k < w.size(); ++k) counts[k] = std::max(1, static_cast<int>(std::lround(w[k])));
     }
     for (std::size_t k = 0; k < w.size(); ++k) {
+      if (p.fixed && k > 0) units_.back().next = static_cast<int>(units_.size());
       p.units.push_back(static_cast<int>(units_.size()));
       units_.push_back({p.fixed, p.fixed ? std::max(1e-12, p.spec->nodes * w[k] / std::accumulate(w.begin(), w.end(), 0.0)) : w[k],
                         counts[k]});

@@ -157,31 +157,81 @@ void make_faces_even(const std::vector<DiscreteChain>& chains, const DiscreteGra
   for (int h = 0; h < graph.half_edge_count(); ++h) odd[face_of_half_edge(h)] ^= 1;
   odd[root] = 0;
 
-  // Dual edges: one per free unit, cheapest change first.
+  // Dual edges, cheapest change first: one per free unit (one edge more or
+  // less), and one per pair of neighbouring units of a fixed piece (one edge
+  // moved from one to the other). Each flips the parity of the faces it
+  // borders; the outside node absorbs any flip.
   std::vector<int> unit_edge(units.size(), -1);
   for (std::size_t e = 0; e < g.edges.size(); ++e) {
     const int u = chains[g.edge_chain[e]].edge_unit[g.edge_in_chain[e]];
     if (unit_edge[u] < 0) unit_edge[u] = static_cast<int>(e);
   }
-  std::vector<int> order;
-  for (std::size_t u = 0; u < units.size(); ++u)
-    if (!units[u].fixed && unit_edge[u] >= 0) order.push_back(static_cast<int>(u));
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return harm(units[a], units[a].count + best_step(units[a])) < harm(units[b], units[b].count + best_step(units[b]));
-  });
-  UnionFind forest(walk_count + 1);
-  std::vector<std::vector<std::pair<int, int>>> tree(walk_count + 1);  // (neighbour face, unit)
-  for (int u : order) {
+  struct Change {
+    int a, b;          // faces whose parity it flips
+    int unit, other;   // other >= 0: an edge moves between unit and other
+    double cost;
+  };
+  const auto transfer_cost = [&](int from, int to) {
+    if (units[from].count <= 1) return static_cast<double>(INFINITY);
+    return harm(units[from], units[from].count - 1) + harm(units[to], units[to].count + 1);
+  };
+  std::vector<Change> changes;
+  const auto add_change = [&](std::vector<int> sides, int unit, int other, double cost) {
+    // Faces flipped an odd number of times, the outside left out.
+    std::sort(sides.begin(), sides.end());
+    std::vector<int> flipped;
+    for (std::size_t i = 0; i < sides.size();) {
+      std::size_t j = i;
+      while (j < sides.size() && sides[j] == sides[i]) ++j;
+      if ((j - i) % 2 == 1 && sides[i] != root) flipped.push_back(sides[i]);
+      i = j;
+    }
+    if (flipped.size() == 1) flipped.push_back(root);
+    if (flipped.size() == 2 && std::isfinite(cost)) changes.push_back({flipped[0], flipped[1], unit, other, cost});
+  };
+  for (std::size_t u = 0; u < units.size(); ++u) {
     const int e = unit_edge[u];
-    const int a = face_of_half_edge(2 * e), b = face_of_half_edge(2 * e + 1);
-    if (a == b || !forest.unite(a, b)) continue;
-    tree[a].emplace_back(b, u);
-    tree[b].emplace_back(a, u);
+    if (e < 0) continue;
+    const std::vector<int> sides{face_of_half_edge(2 * e), face_of_half_edge(2 * e + 1)};
+    if (!units[u].fixed) {
+      add_change(sides, static_cast<int>(u), -1, harm(units[u], units[u].count + best_step(units[u])));
+      continue;
+    }
+    const int v = units[u].next;
+    if (v < 0 || unit_edge[v] < 0) continue;
+    std::vector<int> both = sides;
+    both.push_back(face_of_half_edge(2 * unit_edge[v]));
+    both.push_back(face_of_half_edge(2 * unit_edge[v] + 1));
+    // Moving edges keeps a fixed count: cheaper than nothing, dearer than any free change.
+    const double cost = 1e6 + std::min(transfer_cost(static_cast<int>(u), v), transfer_cost(v, static_cast<int>(u)));
+    add_change(both, static_cast<int>(u), v, cost);
   }
+  std::stable_sort(changes.begin(), changes.end(), [](const Change& l, const Change& r) { return l.cost < r.cost; });
+  UnionFind forest(walk_count + 1);
+  std::vector<std::vector<std::pair<int, int>>> tree(walk_count + 1);  // (neighbour face, change)
+  for (std::size_t c = 0; c < changes.size(); ++c) {
+    const Change& ch = changes[c];
+    if (!forest.unite(ch.a, ch.b)) continue;
+    tree[ch.a].emplace_back(ch.b, static_cast<int>(c));
+    tree[ch.b].emplace_back(ch.a, static_cast<int>(c));
+  }
+  const auto apply = [&](const Change& ch) {
+    if (ch.other < 0) {
+      units[ch.unit].count += best_step(units[ch.unit]);
+      return true;
+    }
+    const double forward = transfer_cost(ch.unit, ch.other), backward = transfer_cost(ch.other, ch.unit);
+    if (!std::isfinite(forward) && !std::isfinite(backward)) return false;
+    const int from = forward <= backward ? ch.unit : ch.other;
+    const int to = from == ch.unit ? ch.other : ch.unit;
+    --units[from].count;
+    ++units[to].count;
+    return true;
+  };
 
   // Fix each tree from its leaves; the outside node absorbs any parity.
   std::vector<char> seen(walk_count + 1, 0);
-  std::vector<int> parent(walk_count + 1, -1), parent_unit(walk_count + 1, -1);
+  std::vector<int> parent(walk_count + 1, -1), parent_change(walk_count + 1, -1);
   std::vector<int> starts{root};
   for (int f = 0; f <= walk_count; ++f)
     if (faces.find(f) == f && f != root) starts.push_back(f);
@@ -190,26 +240,27 @@ void make_faces_even(const std::vector<DiscreteChain>& chains, const DiscreteGra
     std::vector<int> visit{start};
     seen[start] = 1;
     for (std::size_t k = 0; k < visit.size(); ++k)
-      for (const auto& [next, u] : tree[visit[k]])
+      for (const auto& [next, c] : tree[visit[k]])
         if (!seen[next]) {
           seen[next] = 1;
           parent[next] = visit[k];
-          parent_unit[next] = u;
+          parent_change[next] = c;
           visit.push_back(next);
         }
     for (std::size_t k = visit.size(); k-- > 1;) {
       const int f = visit[k];
-      if (!odd[f]) continue;
-      Unit& unit = units[parent_unit[f]];
-      unit.count += best_step(unit);
+      if (!odd[f] || !apply(changes[parent_change[f]])) continue;
       odd[f] = 0;
       odd[parent[f]] ^= 1;
     }
-    if (start == root || !odd[start]) continue;
+    bool left_odd = start != root && odd[start];
+    for (int f : visit) left_odd = left_odd || (f != root && odd[f]);
+    if (!left_odd) continue;
 
     // An odd part whose counts are all fixed: name its chains and counts.
     std::vector<char> in_part(walk_count + 1, 0);
-    for (int f : visit) in_part[f] = 1;
+    for (int f : visit) in_part[f] = start != root || odd[f];
+    in_part[root] = 0;
     std::vector<long long> sides(chains.size(), 0);
     long long total = 0;
     for (int h = 0; h < graph.half_edge_count(); ++h)
@@ -226,7 +277,7 @@ void make_faces_even(const std::vector<DiscreteChain>& chains, const DiscreteGra
       leaders = leaders || !chains[c].loop;
       list += (list.empty() ? "" : ", ") + chains[c].pointer + " " + std::to_string(sides[c]);
     }
-    const bool whole = visit.size() == 1 && !leaders;
+    const bool whole = std::count(in_part.begin(), in_part.end(), 1) == 1 && !leaders;
     const std::string subject = whole ? "the boundary has " + std::to_string(total) + " edges"
                                       : "a part of the domain cut off by leaders has " + std::to_string(total) +
                                             " edges (a leader edge counts on each side it bounds)";
