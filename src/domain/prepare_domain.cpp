@@ -50,8 +50,9 @@ PreparedDomain prepare_domain(const Domain& domain, WorkMesh& work) {
   PreparedDomain out;
   out.diagonal = std::hypot(g.hi.x - g.lo.x, g.hi.y - g.lo.y);
   // Tolerant checkers call a node within 1e-9 of the diagonal of an edge
-  // "hanging": keep new quads several times clear of that.
-  work.clearance = 4e-9 * out.diagonal;
+  // "hanging": keep new quads well clear of that (smoothing and the
+  // fallback's collars can halve a clearance or more).
+  work.clearance = 2e-8 * out.diagonal;
   std::vector<double> angle_sum(work.size(), 0.0);
   std::vector<std::uint8_t> on_loop(work.size(), 0);
   for (const GraphEdge& e : g.edges)

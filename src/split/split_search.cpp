@@ -27,7 +27,7 @@ constexpr double kMinClearance = 1e-9;
 // A half thinner than this fraction of the cut's length squared is a sliver
 // along the cut (e.g. between two nearly coincident lines).
 constexpr double kMinHalfArea = 1e-3;
-constexpr double kMinCutAngleRelaxed = 1e-6;
+constexpr double kMinCutAngleRelaxed = 1e-3;
 // A 4-node half becomes a quad and a 6-node half a fixed patch at once:
 // worse than this scaled Jacobian (a corner of about 177 degrees) is taken
 // only in the relaxed last pass.
@@ -35,7 +35,7 @@ constexpr double kMinHalfQuality = 0.05;
 // Loops with more nodes than this try only every k-th node as an end
 // (k = n / kFullSearch), so a split costs O(kFullSearch^2), not O(n^2).
 constexpr int kFullSearch = 1200;
-constexpr double kMinHalfAreaRelaxed = 1e-9;
+constexpr double kMinHalfAreaRelaxed = 1e-6;
 
 
 
@@ -93,15 +93,15 @@ class SplitSearch {
       : walk_(walk), work_(work), w_(w), diagonal_(diagonal), g_(walk, work), n_(static_cast<int>(walk.size())) {}
 
   std::optional<SplitChoice> run() {
-    // First the best few by cost; if none of them is valid, all of them;
-    // last, cuts that cut off a single corner (a 3-node half needs three
-    // nodes on a short line: a dense, badly shaped 4-1-1 patch).
-    // Last of all, thin cuts (small angles, thin halves) rather than the fallback.
-    for (int pass = 0; pass < 4; ++pass) {
+    // Passes: the best 32, then all candidates; then cuts of a single
+    // corner (a 3-node half needs three nodes on a short line: a dense,
+    // badly shaped 4-1-1 patch); then halves of poor quality; last, thin
+    // cuts (small angles, thin halves) rather than the fallback.
+    for (int pass = 0; pass < 5; ++pass) {
       allow_corner_cuts_ = pass >= 2;
-      min_angle_ = pass == 3 ? kMinCutAngleRelaxed : kMinCutAngle;
-      min_half_area_ = pass == 3 ? kMinHalfAreaRelaxed : kMinHalfArea;
-      min_half_quality_ = pass == 3 ? 0.0 : kMinHalfQuality;
+      min_half_quality_ = pass >= 3 ? 0.0 : kMinHalfQuality;
+      min_angle_ = pass == 4 ? kMinCutAngleRelaxed : kMinCutAngle;
+      min_half_area_ = pass == 4 ? kMinHalfAreaRelaxed : kMinHalfArea;
       const std::size_t keep = pass == 0 ? 32 : std::size_t{1} << 30;
       std::vector<Scored> cands = best_candidates(keep);
       std::sort(cands.begin(), cands.end());
