@@ -247,6 +247,14 @@ TEST(JsonDomain, CircleWithNodes) {
   for (const Point& p : d.loops[0].nodes) EXPECT_NEAR(std::hypot(p.x - 2, p.y - 3), 0.5, 1e-12);
 }
 
+TEST(JsonDomain, FreeArcsGetAnEdgePerQuarterTurn) {
+  EXPECT_EQ(read(doc(R"({"pieces": [{"type": "circle", "center": [0, 0], "radius": 1}]})", R"("size": 10)")).loops[0].nodes.size(), 4u);
+  const Domain half = read(doc(R"({"pieces": [{"type": "arc", "center": [0, 0], "radius": 1, "start": 0, "end": 180},
+                                             {"type": "line", "points": [[-1, 0], [1, 0]]}]})", R"("size": 10)"));
+  EXPECT_EQ(half.loops[0].nodes.size(), 4u);
+  EXPECT_TRUE(check_mesh(mesh(half), half).ok());
+}
+
 TEST(JsonDomain, SplinesPassThroughTheirPoints) {
   // Closed splines through 12 points of the unit circle approximate it.
   for (const char* method : {"catmull-rom", "natural"}) {

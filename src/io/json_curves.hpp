@@ -29,6 +29,8 @@ class Curve {
   Point at(double s) const;
   const Point& start() const { return start_; }
   const Point& end() const { return end_; }
+  /// Radius of a circular arc, 0 for other curves.
+  double radius() const { return kind_ == Kind::Arc ? radius_ : 0.0; }
   /// True if the end points are the user's own numbers (not computed).
   bool exact_ends() const { return exact_ends_; }
 

@@ -47,6 +47,7 @@ struct Unit {
   double wanted = 1.0;  ///< real-valued edge count its sizes ask for
   int count = 1;        ///< edges now
   int next = -1;        ///< fixed piece: its following unit (an edge may move between them)
+  int min_count = 1;    ///< fewest edges it may have
 };
 
 /// Changes the counts of units so that every face of the domain (the walks

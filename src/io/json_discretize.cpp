@@ -725,14 +725,27 @@ void Discretizer::estimate_and_count() {
           --given;
         }
       }
-    } else {
-      for (std::size_t k = 0; k < w.size(); ++k) counts[k] = std::max(1, static_cast<int>(std::lround(w[k])));
     }
+    // A free arc gets an edge per quarter turn at least: a chord never stands
+    // in for more (a half circle of one edge would lie on its own diameter).
+    std::vector<int> least(w.size(), 1);
+    if (!p.fixed && p.curve.radius() > 0.0)
+      for (std::size_t k = 0; k < w.size(); ++k) {
+        const double turn = (p.forced[k + 1].first - p.forced[k].first) / p.curve.radius();
+        least[k] = std::max(1, static_cast<int>(std::ceil(turn / (0.5 * std::numbers::pi) - 1e-9)));
+      }
+    if (!p.fixed)
+      for (std::size_t k = 0; k < w.size(); ++k) counts[k] = std::max(least[k], static_cast<int>(std::lround(w[k])));
+    const double sum = std::accumulate(w.begin(), w.end(), 0.0);
     for (std::size_t k = 0; k < w.size(); ++k) {
       if (p.fixed && k > 0) units_.back().next = static_cast<int>(units_.size());
       p.units.push_back(static_cast<int>(units_.size()));
-      units_.push_back({p.fixed, p.fixed ? std::max(1e-12, p.spec->nodes * w[k] / std::accumulate(w.begin(), w.end(), 0.0)) : w[k],
-                        counts[k]});
+      Unit unit;
+      unit.fixed = p.fixed;
+      unit.wanted = p.fixed ? std::max(1e-12, p.spec->nodes * w[k] / sum) : w[k];
+      unit.count = counts[k];
+      unit.min_count = least[k];
+      units_.push_back(unit);
     }
   }
 }

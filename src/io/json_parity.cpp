@@ -50,7 +50,7 @@ double harm(const Unit& u, int k2) {
 
 /// The better change of one edge for a unit: +1 or -1.
 int best_step(const Unit& u) {
-  if (u.count <= 1) return +1;
+  if (u.count <= u.min_count) return +1;
   return harm(u, u.count - 1) < harm(u, u.count + 1) ? -1 : +1;
 }
 
@@ -172,7 +172,7 @@ void make_faces_even(const std::vector<DiscreteChain>& chains, const DiscreteGra
     double cost;
   };
   const auto transfer_cost = [&](int from, int to) {
-    if (units[from].count <= 1) return static_cast<double>(INFINITY);
+    if (units[from].count <= units[from].min_count) return static_cast<double>(INFINITY);
     return harm(units[from], units[from].count - 1) + harm(units[to], units[to].count + 1);
   };
   std::vector<Change> changes;
