@@ -39,7 +39,7 @@ using poly::format_point;
 constexpr double kMaxBoundaryNodes = 5e7;  // as the .poly reader's --size limit
 constexpr double kMaxQuads = 2147483648.0;  // 2^31
 constexpr double kMaxCoordinate = 1e150;    // so the exact predicates cannot overflow
-constexpr double kMaxSamples = 2e7;         // size-field samples along all pieces
+constexpr double kMaxSamples = 4e6;         // size-field samples along all pieces (about 1 s)
 constexpr std::size_t kMaxNameLength = 64;
 constexpr int kLineSourcePoints = 64;       // point sources a line source becomes, at most
 // The finest sizes the mesher resolves, relative to the domain's bounding-box
@@ -586,6 +586,7 @@ void Discretizer::choose_laws() {
   const bool sources = !domain_.size_sources.empty();
   double max_rate = 0.0;
   for (const CurveSizeSource& s : domain_.size_sources) max_rate = std::max(max_rate, s.growth - 1.0);
+  max_rate = std::min(max_rate, 4.0);  // steeper fields are near-steps; finer sampling would not help
   double samples = 0.0;
   for (PieceState& p : pieces_) {
     const CurvePiece& spec = *p.spec;
