@@ -179,7 +179,7 @@ int main(int argc, char** argv) {
   mesh->add_option("--abaqus-element", cmd.abaqus_element, "Abaqus element type: CPS4 (default), CPE4, CAX4 or S4R");
   CLI::Option* size = mesh->add_option(
       "--size", cmd.size,
-      "target boundary edge length (.poly: default keeps the segments; .json: the default where the file gives none)");
+      "target boundary edge length (.poly: default keeps the segments; .json: replaces the file's default size)");
   mesh->add_option("--smooth", cmd.smooth, "smoothing sweeps, 0 for none")->capture_default_str();
   mesh->add_option("--threads", cmd.threads, "worker threads, 0 for every core")->capture_default_str();
   mesh->add_option("--report", cmd.report, "write a JSON report of sizes, times and quality");

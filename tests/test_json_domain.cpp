@@ -284,13 +284,15 @@ TEST(JsonDomain, SplinesPassThroughTheirPoints) {
 }
 
 TEST(JsonDomain, LoopSizeAndDefaultSizes) {
-  // Piece size > loop size > file size > DiscretizeOptions::size.
+  // Piece size > loop size > DiscretizeOptions::size (--size) > file size.
   const std::string loops = R"({"size": 0.5, "pieces": [
       {"type": "line", "points": [[0, 0], [1, 0]], "size": 0.25},
       {"type": "polyline", "points": [[1, 0], [1, 1], [0, 1], [0, 0]]}]})";
   EXPECT_EQ(read(doc(loops)).loops[0].nodes.size(), 4u + 6u);
   const std::string plain = R"({"pieces": [{"type": "polyline", "points": )" + kSquare + "}]}";
-  EXPECT_EQ(read(doc(plain, R"("size": 0.5)"), {0.1}).loops[0].nodes.size(), 8u);
+  EXPECT_EQ(read(doc(plain, R"("size": 0.5)")).loops[0].nodes.size(), 8u);
+  EXPECT_EQ(read(doc(plain, R"("size": 0.5)"), {0.1}).loops[0].nodes.size(), 40u);
+  EXPECT_EQ(read(doc(loops), {0.1}).loops[0].nodes.size(), 4u + 6u) << "the loop's size is kept";
   EXPECT_EQ(read(doc(plain), {0.1}).loops[0].nodes.size(), 40u);
   // No size anywhere: every segment one edge (free, so parity may add one).
   EXPECT_EQ(read(doc(plain)).loops[0].nodes.size(), 4u);

@@ -81,16 +81,17 @@ struct CurveDomain {
   std::vector<CurveLoop> loops;
   std::vector<CurveLeader> leaders;
   std::vector<CurveSizeSource> size_sources;
-  double size = 0.0;  ///< default size of every piece (0: DiscretizeOptions::size)
+  double size = 0.0;  ///< default size of every piece (DiscretizeOptions::size replaces it)
   /// Ends of pieces meet when closer than tolerance * (the domain's bounding-box diagonal).
   double tolerance = 1e-6;
 };
 
 /// Options of discretize() and read_json_domain().
 struct DiscretizeOptions {
-  /// Default target edge length where neither the piece, its chain nor the
-  /// domain gives one (the CLI's --size). 0: none, then a line or polyline
-  /// segment without node control is one edge and a curve is an error.
+  /// Default target edge length of the pieces whose own node control and
+  /// chain give none (the CLI's --size); when > 0 it replaces the domain's
+  /// own default CurveDomain::size. With neither, a line or polyline segment
+  /// without node control is one edge and a curve is an error.
   double size = 0.0;
 };
 
@@ -115,9 +116,9 @@ Domain read_json_domain(std::istream& in, const std::string& name, const Discret
 /// Parses a .json domain text into the curve model without discretizing it.
 CurveDomain parse_json_domain(const std::string& text, const std::string& name);
 
-/// Reads a domain by its extension: ".json" with read_json_domain (size is
-/// the default target size), anything else with read_poly (size subdivides
-/// the segments, 0 keeps them).
+/// Reads a domain by its extension: ".json" with read_json_domain (size, if
+/// > 0, replaces the file's default size), anything else with read_poly
+/// (size subdivides the segments, 0 keeps them).
 Domain read_domain(const std::string& path, double size = 0.0, std::vector<std::string>* warnings = nullptr);
 
 }  // namespace quadsplit

@@ -370,8 +370,9 @@ void Discretizer::validate() {
   check_size_value(domain_.size, "/size", "the default size");
   if (!std::isfinite(options_.size) || options_.size < 0.0)
     fail("", "the default size (--size) is " + format_number(options_.size) + "; give a finite size > 0");
-  default_size_ = domain_.size > 0.0 ? domain_.size : options_.size;
-  default_pointer_ = domain_.size > 0.0 ? "/size" : "";
+  // The caller's size (the CLI's --size) replaces the file's default size.
+  default_size_ = options_.size > 0.0 ? options_.size : domain_.size;
+  default_pointer_ = options_.size > 0.0 ? "" : "/size";
   if (domain_.loops.empty())
     fail("/loops", "there are no loops; give the outer boundary as the first loop (and holes after it)");
   for (std::size_t l = 0; l < domain_.loops.size(); ++l) {
