@@ -39,6 +39,21 @@ constexpr double kMinHalfAreaRelaxed = 1e-6;
 
 
 
+// atan2 to about 1e-5 rad, several times faster than std::atan2: the cost
+// only ranks candidates (validity is decided exactly later), and the
+// smallest angle it screens is 1e-3 rad.
+double fast_atan2(double y, double x) {
+  const double ax = std::fabs(x), ay = std::fabs(y);
+  const double mx = std::max(ax, ay);
+  if (mx == 0.0) return 0.0;
+  const double z = std::min(ax, ay) / mx;
+  const double z2 = z * z;
+  double r = z * (0.9998660 + z2 * (-0.3302995 + z2 * (0.1801410 + z2 * (-0.0851330 + z2 * 0.0208351))));
+  if (ay > ax) r = 1.5707963267948966 - r;
+  if (x < 0) r = kPi - r;
+  return y < 0 ? -r : r;
+}
+
 double wrap_positive(double t) {
   while (t < 0) t += kTwoPi;
   while (t >= kTwoPi) t -= kTwoPi;
@@ -133,7 +148,7 @@ class SplitSearch {
                w_.structure * structure_term(work_.valence[na], work_.ideal_valence[na], work_.valence[nb],
                                              work_.ideal_valence[nb]);
     if (f >= bound) return INFINITY;  // the angle term only adds
-    const double d = std::atan2(dy, dx);
+    const double d = fast_atan2(dy, dx);
     // The cut must leave both ends into the region, clear of the edges
     // there (a near-zero angle means it runs along the boundary).
     const double alpha1 = wrap_positive(d - g_.dir_next[a]);
