@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "io/picture_layout.hpp"
 #include "quadsplit/errors.hpp"
 #include "quadsplit/io.hpp"
 #include "quadsplit/quality.hpp"
@@ -26,9 +27,8 @@
 namespace quadsplit {
 namespace {
 
-constexpr double plot_size = 800.0;  ///< SVG units along the longer side of the domain
-constexpr double margin = 20.0;
-constexpr double title_height = 40.0;
+constexpr double margin = detail::PictureLayout::margin;
+constexpr double title_height = detail::PictureLayout::title_height;
 constexpr double legend_width = 110.0;
 constexpr double legend_height = 200.0;
 constexpr double pixels_per_unit = 1.5;
@@ -55,34 +55,7 @@ int level_of(double sj) {
   return static_cast<int>(std::lround(t * (colour_levels - 1)));
 }
 
-/// Domain coordinates to SVG units, y pointing down (the SVG writer's mapping).
-struct View {
-  double min_x = 0.0;
-  double max_y = 0.0;
-  double scale = 1.0;
-  double width = 0.0;
-  double height = 0.0;
-
-  explicit View(const std::vector<Point>& nodes) {
-    if (nodes.empty()) return;
-    double max_x = nodes[0].x;
-    double min_y = nodes[0].y;
-    min_x = max_x;
-    max_y = min_y;
-    for (const Point& p : nodes) {
-      min_x = std::min(min_x, p.x);
-      max_x = std::max(max_x, p.x);
-      min_y = std::min(min_y, p.y);
-      max_y = std::max(max_y, p.y);
-    }
-    const double extent = std::max(max_x - min_x, max_y - min_y);
-    if (extent > 0.0) scale = plot_size / extent;
-    width = (max_x - min_x) * scale;
-    height = (max_y - min_y) * scale;
-  }
-  double x(const Point& p) const { return margin + (p.x - min_x) * scale; }
-  double y(const Point& p) const { return title_height + (max_y - p.y) * scale; }
-};
+using View = detail::PictureLayout;
 
 using Surface = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
 using Context = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;

@@ -8,15 +8,15 @@
 #include <vector>
 
 #include "io/output_buffer.hpp"
+#include "io/picture_layout.hpp"
 #include "quadsplit/io.hpp"
 #include "quadsplit/quality.hpp"
 
 namespace quadsplit {
 namespace {
 
-constexpr double plot_size = 800.0;  ///< pixels along the longer side of the domain
-constexpr double margin = 20.0;
-constexpr double title_height = 40.0;
+constexpr double margin = detail::PictureLayout::margin;
+constexpr double title_height = detail::PictureLayout::title_height;
 constexpr double legend_width = 110.0;
 constexpr double legend_height = 200.0;
 constexpr std::size_t max_stroked_quads = 20000;
@@ -47,34 +47,11 @@ Rgb colour_of(double sj) {
   return {a.r + f * (b.r - a.r), a.g + f * (b.g - a.g), a.b + f * (b.b - a.b)};
 }
 
-/// Maps domain coordinates to picture pixels, y pointing down.
-struct View {
-  double min_x = 0.0;
-  double max_y = 0.0;
-  double scale = 1.0;
-  double width = 0.0;   ///< plot area, pixels
-  double height = 0.0;
-
-  explicit View(const std::vector<Point>& nodes) {
-    if (nodes.empty()) return;
-    double max_x = nodes[0].x;
-    double min_y = nodes[0].y;
-    min_x = max_x;
-    max_y = min_y;
-    for (const Point& p : nodes) {
-      min_x = std::min(min_x, p.x);
-      max_x = std::max(max_x, p.x);
-      min_y = std::min(min_y, p.y);
-      max_y = std::max(max_y, p.y);
-    }
-    const double extent = std::max(max_x - min_x, max_y - min_y);
-    if (extent > 0.0) scale = plot_size / extent;
-    width = (max_x - min_x) * scale;
-    height = (max_y - min_y) * scale;
-  }
+/// Domain coordinates to SVG units (the layout shared with the PNG writer).
+struct View : detail::PictureLayout {
+  using PictureLayout::PictureLayout;
   void write(detail::OutputBuffer& out, const Point& p) const {
-    out << detail::Fixed{margin + (p.x - min_x) * scale, 2} << ' '
-        << detail::Fixed{title_height + (max_y - p.y) * scale, 2};
+    out << detail::Fixed{x(p), 2} << ' ' << detail::Fixed{y(p), 2};
   }
 };
 
