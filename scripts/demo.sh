@@ -5,7 +5,7 @@ build=${1:-build}
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=$root/out
 mkdir -p "$out"
-example=$root/examples/plate_two_holes.poly
+example=$root/examples/two_holes.json
 "$root/$build/quadsplit" mesh "$example" -o "$out/demo.msh" --report "$out/demo_report.json"
 "$root/$build/quadsplit" mesh "$example" -o "$out/demo.svg"
 "$root/$build/quadsplit" mesh "$example" -o "$out/demo.vtu"

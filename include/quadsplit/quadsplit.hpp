@@ -6,5 +6,6 @@
 #include "quadsplit/domain.hpp"
 #include "quadsplit/errors.hpp"
 #include "quadsplit/io.hpp"
+#include "quadsplit/json_domain.hpp"
 #include "quadsplit/mesh.hpp"
 #include "quadsplit/quality.hpp"
