@@ -8,6 +8,7 @@
 #include <cstring>
 #include <unordered_map>
 
+#include "core/point_key.hpp"
 #include "geometry/predicates.hpp"
 #include "geometry/segment_grid.hpp"
 #include "io/json_discrete.hpp"
@@ -20,25 +21,9 @@ namespace {
 
 using poly::format_point;
 
-struct PointKey {
-  std::uint64_t x, y;
-  friend bool operator==(const PointKey&, const PointKey&) = default;
-};
-struct PointKeyHash {
-  std::size_t operator()(const PointKey& k) const noexcept {
-    std::uint64_t h = k.x * 0x9E3779B97F4A7C15ull;
-    h ^= k.y + 0x7F4A7C159E3779B9ull + (h << 6) + (h >> 2);
-    return static_cast<std::size_t>(h ^ (h >> 31));
-  }
-};
-PointKey key_of(const Point& p) {
-  const double x = p.x == 0.0 ? 0.0 : p.x;  // -0 and +0 are one node, as in the mesher
-  const double y = p.y == 0.0 ? 0.0 : p.y;
-  PointKey k{};
-  std::memcpy(&k.x, &x, sizeof x);
-  std::memcpy(&k.y, &y, sizeof y);
-  return k;
-}
+using detail::PointKey;
+using detail::PointKeyHash;
+using detail::key_of;
 
 std::string piece_pointer(const DiscreteChain& c, int piece) { return c.pointer + "/pieces/" + std::to_string(piece); }
 

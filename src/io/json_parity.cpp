@@ -14,6 +14,7 @@
 #include <map>
 #include <numeric>
 
+#include "core/union_find.hpp"
 #include "geometry/predicates.hpp"
 #include "io/json_discrete.hpp"
 #include "io/poly_planar.hpp"
@@ -22,24 +23,7 @@
 namespace quadsplit::detail::json {
 namespace {
 
-class UnionFind {
- public:
-  explicit UnionFind(int n) : parent_(static_cast<std::size_t>(n)) { std::iota(parent_.begin(), parent_.end(), 0); }
-  int find(int x) {
-    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
-    return x;
-  }
-  bool unite(int a, int b) {
-    a = find(a);
-    b = find(b);
-    if (a == b) return false;
-    parent_[a] = b;
-    return true;
-  }
-
- private:
-  std::vector<int> parent_;
-};
+using detail::UnionFind;
 
 /// Harm of changing a unit from k to k2 edges: how much further its spacing
 /// moves from the wanted one, in log terms.

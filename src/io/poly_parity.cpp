@@ -4,6 +4,7 @@
 #include <numeric>
 #include <tuple>
 
+#include "core/union_find.hpp"
 #include "geometry/predicates.hpp"
 #include "io/poly_planar.hpp"
 
@@ -38,24 +39,7 @@ std::vector<char> walks_in_domain(const std::vector<Point>& points, const std::v
   return in_domain;
 }
 
-class UnionFind {
- public:
-  explicit UnionFind(int n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
-  int find(int x) {
-    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
-    return x;
-  }
-  bool unite(int a, int b) {
-    a = find(a);
-    b = find(b);
-    if (a == b) return false;
-    parent_[a] = b;
-    return true;
-  }
-
- private:
-  std::vector<int> parent_;
-};
+using detail::UnionFind;
 
 /// Loop of each segment, -1 for leader segments.
 std::vector<int> loop_of_segments(std::size_t segment_count, const Decomposition& d) {
