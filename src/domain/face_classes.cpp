@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
+#include "core/union_find.hpp"
 #include "domain/planar_graph.hpp"
 #include "geometry/wedge.hpp"
 #include "quadsplit/errors.hpp"
@@ -15,11 +15,6 @@ struct Box {
   double x0, y0, x1, y1;
   bool contains(const Point& p) const { return p.x > x0 && p.x < x1 && p.y > y0 && p.y < y1; }
 };
-
-int find(std::vector<int>& parent, int x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
-}
 
 // A walk is inner (the outside of a component) if, at its lowest-leftmost
 // node, some occurrence's wedge contains the direction (-1, 0): nothing of
@@ -50,9 +45,8 @@ FaceClasses classify_faces(const PlanarGraph& g, const WorkMesh& work, const Fac
   fc.owner.assign(nw, -1);
   fc.in_domain.assign(nw, 0);
 
-  std::vector<int> parent(work.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  for (const GraphEdge& e : g.edges) parent[find(parent, e.a)] = find(parent, e.b);
+  UnionFind components(static_cast<int>(work.size()));
+  for (const GraphEdge& e : g.edges) components.unite(e.a, e.b);
 
   std::vector<Box> box(nw);
   std::vector<double> area(nw);
@@ -77,7 +71,7 @@ FaceClasses classify_faces(const PlanarGraph& g, const WorkMesh& work, const Fac
     std::int32_t best = -1;
     for (std::int32_t w : bounded) {
       if (!box[w].contains(p)) continue;
-      if (comp >= 0 && find(parent, he_origin(g, fw.walks[w][0])) == comp) continue;
+      if (comp >= 0 && components.find(he_origin(g, fw.walks[w][0])) == comp) continue;
       if (best >= 0 && area[w] >= area[best]) continue;
       if (point_in_walk(g, work, fw.walks[w], p)) best = w;
     }
@@ -86,7 +80,7 @@ FaceClasses classify_faces(const PlanarGraph& g, const WorkMesh& work, const Fac
   for (std::size_t w = 0; w < nw; ++w) {
     if (!fc.inner[w]) continue;
     const NodeId v = he_origin(g, fw.walks[w][lowest_occurrence(g, work, fw.walks[w])]);
-    fc.owner[w] = smallest_containing(work.pts[v], find(parent, v));
+    fc.owner[w] = smallest_containing(work.pts[v], components.find(v));
   }
   // A bounded face is meshed if it lies inside a loop of even depth (an outer
   // boundary) or outside a loop of odd depth (a hole), judged at a loop edge.

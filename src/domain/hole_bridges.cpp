@@ -8,8 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
+#include "core/union_find.hpp"
 #include "domain/planar_graph.hpp"
 #include "core/line_nodes.hpp"
 #include "geometry/predicates.hpp"
@@ -30,11 +30,6 @@ struct Candidate {
   double cost;
   std::int32_t u, v;  // occurrence indices
 };
-
-int find(std::vector<int>& parent, int x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
-}
 
 double angle_of(const Point& from, const Point& to) { return std::atan2(to.y - from.y, to.x - from.x); }
 
@@ -68,8 +63,7 @@ class BridgeBuilder {
         occ_.push_back({static_cast<std::int32_t>(w), he_origin(g_, walk[j]), he_origin(g_, walk[(j + n - 1) % n]),
                         he_dest(g_, walk[j])});
     }
-    parent_.resize(walks.size());
-    std::iota(parent_.begin(), parent_.end(), 0);
+    groups_ = UnionFind(static_cast<int>(walks.size()));
     std::size_t groups = walks.size();
     std::vector<Candidate> cands = nearest_candidates(6);
     groups -= connect(cands);
@@ -158,12 +152,12 @@ class BridgeBuilder {
   // and any other group: the slow path when the nearest were all blocked.
   std::vector<Candidate> all_candidates_of_unjoined() {
     std::vector<Candidate> out;
-    const int outer = find(parent_, 0);
+    const int outer = groups_.find(0);
     for (std::size_t i = 0; i < occ_.size(); ++i) {
-      const int gi = find(parent_, occ_[i].walk);
+      const int gi = groups_.find(occ_[i].walk);
       if (gi == outer) continue;
       for (std::size_t j = 0; j < occ_.size(); ++j)
-        if (find(parent_, occ_[j].walk) != gi && wedges_admit(occ_[i], occ_[j]))
+        if (groups_.find(occ_[j].walk) != gi && wedges_admit(occ_[i], occ_[j]))
           out.push_back(make(static_cast<std::int32_t>(i), static_cast<std::int32_t>(j)));
     }
     return out;
@@ -175,12 +169,12 @@ class BridgeBuilder {
     });
     std::size_t joined = 0;
     for (const Candidate& c : cands) {
-      const int gu = find(parent_, occ_[c.u].walk);
-      const int gv = find(parent_, occ_[c.v].walk);
+      const int gu = groups_.find(occ_[c.u].walk);
+      const int gv = groups_.find(occ_[c.v].walk);
       if (gu == gv) continue;
       const NodeId a = occ_[c.u].node, b = occ_[c.v].node;
       if (!visible(a, b)) continue;
-      parent_[gu] = gv;
+      groups_.unite(gu, gv);
       ++joined;
       bridges_.push_back({a, b});
       edges_.insert(static_cast<std::int32_t>(segments_.size()), work_.pts[a], work_.pts[b]);
@@ -222,7 +216,7 @@ class BridgeBuilder {
   std::vector<std::pair<NodeId, NodeId>> segments_;
   std::vector<std::pair<NodeId, NodeId>> bridges_;
   std::vector<Occurrence> occ_;
-  std::vector<int> parent_;
+  UnionFind groups_{0};
 };
 
 }  // namespace
