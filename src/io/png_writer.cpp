@@ -29,25 +29,19 @@ namespace {
 
 constexpr double margin = detail::PictureLayout::margin;
 constexpr double title_height = detail::PictureLayout::title_height;
-constexpr double legend_width = 110.0;
-constexpr double legend_height = 200.0;
+constexpr double legend_width = detail::kLegendWidth;
+constexpr double legend_height = detail::kLegendHeight;
 constexpr double pixels_per_unit = 1.5;
-constexpr std::size_t max_stroked_quads = 20000;
+constexpr std::size_t max_stroked_quads = detail::kMaxStrokedQuads;
 constexpr int colour_levels = 256;
 
-struct Rgb {
-  double r, g, b;
-};
-// Colour map stops at scaled Jacobian 0, 0.5 and 1 (red, yellow, green), as in the SVG.
-constexpr std::array<Rgb, 3> stops{{{215, 48, 39}, {254, 224, 80}, {26, 152, 80}}};
+using detail::Rgb;
+constexpr const auto& stops = detail::kQualityStops;
 
+// The shared colour map, components scaled to cairo's 0..1.
 Rgb colour_at(double t) {
-  t = std::isnan(t) ? 0.0 : std::clamp(t, 0.0, 1.0);
-  const std::size_t k = t < 0.5 ? 0 : 1;
-  const double f = (t - 0.5 * static_cast<double>(k)) * 2.0;
-  const Rgb& a = stops[k];
-  const Rgb& b = stops[k + 1];
-  return {(a.r + f * (b.r - a.r)) / 255.0, (a.g + f * (b.g - a.g)) / 255.0, (a.b + f * (b.b - a.b)) / 255.0};
+  const Rgb c = detail::quality_colour(t);
+  return {c.r / 255.0, c.g / 255.0, c.b / 255.0};
 }
 
 int level_of(double sj) {

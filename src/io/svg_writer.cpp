@@ -17,15 +17,11 @@ namespace {
 
 constexpr double margin = detail::PictureLayout::margin;
 constexpr double title_height = detail::PictureLayout::title_height;
-constexpr double legend_width = 110.0;
-constexpr double legend_height = 200.0;
-constexpr std::size_t max_stroked_quads = 20000;
-
-struct Rgb {
-  double r, g, b;
-};
-// Colour map stops at scaled Jacobian 0, 0.5 and 1 (red, yellow, green).
-constexpr std::array<Rgb, 3> stops{{{215, 48, 39}, {254, 224, 80}, {26, 152, 80}}};
+constexpr double legend_width = detail::kLegendWidth;
+constexpr double legend_height = detail::kLegendHeight;
+constexpr std::size_t max_stroked_quads = detail::kMaxStrokedQuads;
+using detail::Rgb;
+constexpr const auto& stops = detail::kQualityStops;
 
 /// "#rrggbb" for a colour component triple.
 void write_colour(detail::OutputBuffer& out, const Rgb& c) {
@@ -37,15 +33,6 @@ void write_colour(detail::OutputBuffer& out, const Rgb& c) {
   }
 }
 
-/// Colour of a scaled Jacobian value, clamped to [0, 1].
-Rgb colour_of(double sj) {
-  const double t = std::isnan(sj) ? 0.0 : std::clamp(sj, 0.0, 1.0);
-  const std::size_t k = t < 0.5 ? 0 : 1;
-  const double f = (t - 0.5 * static_cast<double>(k)) * 2.0;
-  const Rgb& a = stops[k];
-  const Rgb& b = stops[k + 1];
-  return {a.r + f * (b.r - a.r), a.g + f * (b.g - a.g), a.b + f * (b.b - a.b)};
-}
 
 /// Domain coordinates to SVG units (the layout shared with the PNG writer).
 struct View : detail::PictureLayout {
@@ -69,7 +56,7 @@ void write_quads(detail::OutputBuffer& out, const QuadMesh& mesh, const View& vi
       view.write(out, mesh.nodes[mesh.quads[i][k]]);
     }
     out << " Z\" fill=\"";
-    write_colour(out, colour_of(sj[i]));
+    write_colour(out, detail::quality_colour(sj[i]));
     out << "\"/>\n";
   }
   out << "</g>\n";
