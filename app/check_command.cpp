@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "quality_json.hpp"
 #include "quadsplit/json_domain.hpp"
 #include "quadsplit/quadsplit.hpp"
 
@@ -135,15 +136,7 @@ int run_check(const CheckCommand& cmd) {
     json["nodes"] = mesh.nodes.size();
     json["quads"] = mesh.quads.size();
     json["boundary_edges"] = mesh.boundary_edges.size();
-    json["quality"] = {{"min_scaled_jacobian", q.min_scaled_jacobian},
-                       {"mean_scaled_jacobian", q.mean_scaled_jacobian},
-                       {"min_angle_deg", q.min_angle_deg},
-                       {"max_angle_deg", q.max_angle_deg},
-                       {"irregular_vertex_fraction", q.irregular_vertex_fraction},
-                       {"p5_scaled_jacobian", q.p5_scaled_jacobian},
-                       {"fraction_angles_45_135", q.fraction_angles_45_135},
-                       {"max_aspect_ratio", q.max_aspect_ratio},
-                       {"mean_aspect_ratio", q.mean_aspect_ratio}};
+    json["quality"] = quality_json(q);
     nlohmann::ordered_json list = nlohmann::ordered_json::array();
     for (const WorstQuad& w : worst) {
       list.push_back({{"id", file_id(w.quad)}, {"scaled_jacobian", w.scaled_jacobian}, {"centre", {w.centre.x, w.centre.y}}});

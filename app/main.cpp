@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "quality_json.hpp"
 #include "check_command.hpp"
 #include "quadsplit/json_domain.hpp"
 #include "quadsplit/quadsplit.hpp"
@@ -110,15 +111,7 @@ nlohmann::ordered_json make_report(const quadsplit::QuadMesh& mesh, const quadsp
   report["quads"] = mesh.quads.size();
   report["boundary_edges"] = mesh.boundary_edges.size();
   report["time_s"] = {{"read", t.read}, {"mesh", t.mesh}, {"smooth", t.smooth}, {"write", t.write}};
-  report["quality"] = {{"min_scaled_jacobian", q.min_scaled_jacobian},
-                       {"mean_scaled_jacobian", q.mean_scaled_jacobian},
-                       {"min_angle_deg", q.min_angle_deg},
-                       {"max_angle_deg", q.max_angle_deg},
-                       {"irregular_vertex_fraction", q.irregular_vertex_fraction},
-                       {"p5_scaled_jacobian", q.p5_scaled_jacobian},
-                       {"fraction_angles_45_135", q.fraction_angles_45_135},
-                       {"max_aspect_ratio", q.max_aspect_ratio},
-                       {"mean_aspect_ratio", q.mean_aspect_ratio}};
+  report["quality"] = quality_json(q);
   const auto histogram = [](const quadsplit::Histogram& h) {
     return nlohmann::ordered_json{
         {"min", h.min}, {"max", h.max}, {"counts", h.counts}, {"below", h.below}, {"above", h.above}};
