@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps test-deps build demo test bench sanitize clean
+.PHONY: all deps test-deps bench-deps build demo test bench bench-scale paper sanitize clean
 
 all: build
 
@@ -13,6 +13,9 @@ deps:
 
 test-deps:
 	@scripts/install-deps.sh test
+
+bench-deps:
+	@scripts/install-deps.sh bench
 
 $(BUILD)/CMakeCache.txt:
 	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
@@ -32,8 +35,19 @@ sanitize: test-deps
 	cmake --build build-asan -j $(JOBS)
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp ctest --test-dir build-asan --output-on-failure -j $(JOBS)
 
-bench: build
+# `make bench`: the Google Benchmark stage micro-benchmarks, then the scale series.
+bench: build bench-deps
 	$(BUILD)/bench/quadsplit_bench
+	$(MAKE) bench-scale
+
+# Scale series 1e3..1e6 quads (square, two holes, airfoil) against Gmsh; rewrites docs/benchmarks.md and
+# docs/images/benchmarks.png. BENCH_SCALE_FLAGS=--with-1e7 adds 1e7 quads, --no-gmsh skips Gmsh.
+bench-scale: build bench-deps
+	/usr/bin/python3 scripts/bench-scale.py --cli $(BUILD)/quadsplit $(BENCH_SCALE_FLAGS)
+
+# The paper's Table 1 beside ours: rewrites docs/paper.md and docs/images/paper/.
+paper: build bench-deps
+	/usr/bin/python3 scripts/paper-table.py --cli $(BUILD)/quadsplit
 
 clean:
 	rm -rf $(BUILD)

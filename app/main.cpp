@@ -2,6 +2,7 @@
 //   quadsplit mesh INPUT.poly|INPUT.json -o OUT [--size H] [--smooth N] [--threads N] [--report REPORT.json]
 // Exit codes: 0 success; 2 bad input or options; 1 meshing, output or other failure.
 #include <CLI/CLI.hpp>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <charconv>
@@ -103,6 +104,13 @@ void validate(const MeshCommand& cmd) {
   if (!cmd.report.empty()) require_folder_of(cmd.report, "--report");
 }
 
+/// The process's peak resident memory so far (getrusage ru_maxrss, KiB on Linux), in bytes.
+long long peak_memory_bytes() {
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) != 0) return -1;
+  return static_cast<long long>(usage.ru_maxrss) * 1024;
+}
+
 /// The REPORT.json document; key order is part of the contract.
 nlohmann::ordered_json make_report(const quadsplit::QuadMesh& mesh, const quadsplit::QualitySummary& q,
                                    const Timings& t) {
@@ -118,6 +126,7 @@ nlohmann::ordered_json make_report(const quadsplit::QuadMesh& mesh, const quadsp
   };
   report["histograms"] = {{"scaled_jacobian", histogram(quadsplit::scaled_jacobian_histogram(mesh))},
                           {"angle_deg", histogram(quadsplit::angle_histogram(mesh))}};
+  report["peak_memory_bytes"] = peak_memory_bytes();  // last key: measured after meshing and writing
   return report;
 }
 

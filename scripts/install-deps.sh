@@ -2,13 +2,16 @@
 # Install the Debian packages quadsplit needs, only those that are missing.
 #   install-deps.sh build   compilers, CMake and libraries
 #   install-deps.sh test    the above plus the real readers used by the tests
+#   install-deps.sh bench   the above plus Gmsh and matplotlib for `make bench-scale` / `make paper`
 set -euo pipefail
 build_pkgs=(g++ cmake ninja-build pkg-config libgtest-dev libgmock-dev libbenchmark-dev libcairo2-dev
             libcli11-dev nlohmann-json3-dev)
 test_pkgs=(python3 python3-numpy python3-scipy python3-meshio python3-gmsh python3-vtk9 librsvg2-bin)
+bench_pkgs=(python3 python3-numpy python3-gmsh python3-matplotlib time)
 want=("${build_pkgs[@]}")
 case "${1:-build}" in
   test) want+=("${test_pkgs[@]}") ;;
+  bench) want+=("${bench_pkgs[@]}") ;;
 esac
 missing=()
 for p in "${want[@]}"; do
