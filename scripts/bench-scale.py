@@ -9,7 +9,7 @@ fixed-boundary .poly into --work, runs
 
     quadsplit mesh IN.poly -o OUT.msh --format msh41b --threads 1 --report R.json
 
---repeat times under /usr/bin/time (the fastest run by time_s mesh + smooth is kept), once more with
+--repeat times (the fastest run by time_s mesh + smooth is kept), once more with
 --threads 2 (output compared byte for byte with the 1-thread one), and Gmsh (scripts/gmsh_quad_mesh.py,
 one thread) on the same .poly for sizes up to --gmsh-max, each Gmsh run killed after --gmsh-timeout
 seconds (larger sizes of that shape are then skipped). It prints the tables, and with --doc / --plot
@@ -23,6 +23,7 @@ import math
 import os
 import platform
 import re
+import resource
 import shlex
 import signal
 import subprocess
@@ -38,41 +39,26 @@ ALGORITHM_NAME = {8: "Frontal-Delaunay for quads (8)", 6: "Frontal-Delaunay (6)"
 
 
 def run_timed(cmd, timeout=None):
-    """(returncode or None on timeout, stdout, stderr, wall s, user+sys s, max RSS bytes) of `cmd` under
-    /usr/bin/time; on timeout the whole process group is killed."""
-    fd, tfile = _tempfile()
-    full = ["/usr/bin/time", "-f", "%U %S %M", "-o", tfile] + cmd
+    """(returncode or None on timeout, stdout, stderr, wall s, user+sys CPU s) of `cmd`; on timeout the whole
+    process group is killed. CPU time is the change of this process's RUSAGE_CHILDREN (children run one at a
+    time)."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
-    p = subprocess.Popen(full, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
     try:
         out, err = p.communicate(timeout=timeout)
     except subprocess.TimeoutExpired:
         os.killpg(p.pid, signal.SIGKILL)
         p.communicate()
-        os.remove(tfile)
-        return None, "", "timeout", time.perf_counter() - start, None, None
+        return None, "", "timeout", time.perf_counter() - start, None
     wall = time.perf_counter() - start
-    cpu = rss = None
-    with open(tfile) as f:
-        fields = f.read().split()
-    os.remove(tfile)
-    if len(fields) >= 3:
-        try:
-            cpu, rss = float(fields[-3]) + float(fields[-2]), int(fields[-1]) * 1024
-        except ValueError:
-            pass
-    return p.returncode, out, err, wall, cpu, rss
-
-
-def _tempfile():
-    import tempfile
-    fd, path = tempfile.mkstemp(prefix="bench-scale-time-")
-    os.close(fd)
-    return fd, path
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return p.returncode, out, err, wall, cpu
 
 
 def run_quadsplit(cli, poly, out, report, threads):
-    rc, _, err, wall, cpu, rss = run_timed([cli, "mesh", poly, "-o", out, "--format", "msh41b", "--threads",
+    rc, _, err, wall, cpu = run_timed([cli, "mesh", poly, "-o", out, "--format", "msh41b", "--threads",
                                             str(threads), "--report", report])
     if rc != 0:
         return {"error": f"exit {rc}: {err.strip()}"}
@@ -81,12 +67,12 @@ def run_quadsplit(cli, poly, out, report, threads):
     t = r["time_s"]
     return {"quads": r["quads"], "nodes": r["nodes"], "boundary_edges": r["boundary_edges"], "time_s": t,
             "mesh_smooth_s": t["mesh"] + t["smooth"], "wall_s": wall, "cpu_s": cpu,
-            "peak_memory_bytes": r.get("peak_memory_bytes", rss), "time_maxrss_bytes": rss,
+            "peak_memory_bytes": r["peak_memory_bytes"],
             "min_sj": r["quality"]["min_scaled_jacobian"], "mean_sj": r["quality"]["mean_scaled_jacobian"]}
 
 
 def run_gmsh(poly, algorithm, timeout):
-    rc, out, err, wall, cpu, rss = run_timed(
+    rc, out, err, wall, cpu = run_timed(
         ["/usr/bin/python3", os.path.join(ROOT, "scripts", "gmsh_quad_mesh.py"), poly, "--algorithm", str(algorithm)],
         timeout)
     if rc is None:
@@ -94,7 +80,7 @@ def run_gmsh(poly, algorithm, timeout):
     if rc != 0:
         return {"error": f"exit {rc}" + (" (crashed)" if rc < 0 or rc > 128 else "") + f": {err.strip()[-200:]}"}
     g = json.loads(out.strip().splitlines()[-1])
-    g.update({"process_wall_s": wall, "process_cpu_s": cpu, "time_maxrss_bytes": rss})
+    g.update({"process_wall_s": wall, "process_cpu_s": cpu})
     return g
 
 
@@ -260,10 +246,10 @@ def write_doc(path, results, info, args, command, png):
     for shape in bench_inputs.SHAPES:
         lines.append(f"- `{shape}`: {bench_inputs.domain(shape, 1e4)['description'].split(', spacing')[0].split(', uniform')[0].split(', 100 edges')[0]}")
     lines += ["",
-              "quadsplit: `quadsplit mesh IN.poly -o OUT.msh --format msh41b --threads 1 --report R.json` under "
-              f"`/usr/bin/time`, the fastest of {args.repeat} runs (by mesh + smooth). Stage times are the report's "
+              "quadsplit: `quadsplit mesh IN.poly -o OUT.msh --format msh41b --threads 1 --report R.json`, "
+              f"the fastest of {args.repeat} runs (by mesh + smooth). Stage times are the report's "
               "`time_s` (wall clock inside the process); *CLI wall* is the whole process including start-up; "
-              "*CLI CPU* is its user + system time; *peak MB* is the report's `peak_memory_bytes` "
+              "*CLI CPU* is its user + system time (getrusage of the child); *peak MB* is the report's `peak_memory_bytes` "
               "(getrusage `ru_maxrss` of the whole process after writing, so it includes the input, the mesh, the "
               "writer and the program itself). *2 threads* is one run with `--threads 2`; *same bytes* says whether "
               "its .msh is byte-identical to the 1-thread one.", "",

@@ -7,7 +7,7 @@ set -euo pipefail
 build_pkgs=(g++ cmake ninja-build pkg-config libgtest-dev libgmock-dev libbenchmark-dev libcairo2-dev
             libcli11-dev nlohmann-json3-dev)
 test_pkgs=(python3 python3-numpy python3-scipy python3-meshio python3-gmsh python3-vtk9 librsvg2-bin)
-bench_pkgs=(python3 python3-numpy python3-gmsh python3-matplotlib time)
+bench_pkgs=(python3 python3-numpy python3-gmsh python3-matplotlib python3-pil)
 want=("${build_pkgs[@]}")
 case "${1:-build}" in
   test) want+=("${test_pkgs[@]}") ;;

@@ -23,6 +23,11 @@ add_test(NAME cli_errors COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cl
 add_test(NAME cli_mesh COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py mesh $<TARGET_FILE:quadsplit_cli>)
 set_tests_properties(cli_mesh PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME cli_check COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py check $<TARGET_FILE:quadsplit_cli>)
+# Smoke runs of `make bench-scale` (1e3 quads, no Gmsh) and `make paper` (no pictures, no doc written).
+add_test(NAME bench_scale_smoke COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/bench-scale.py --sizes 1e3 --no-gmsh
+         --repeat 1 --cli $<TARGET_FILE:quadsplit_cli> --work ${CMAKE_CURRENT_BINARY_DIR}/bench-scale-smoke --doc= --plot=)
+add_test(NAME paper_table_smoke COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/paper-table.py --repeat 1
+         --cli $<TARGET_FILE:quadsplit_cli> --doc=)
 quadsplit_test(test_end_to_end test_end_to_end.cpp)
 quadsplit_test(test_property test_property.cpp support/domain_generator.cpp)
 quadsplit_test(test_predicates test_predicates.cpp)
