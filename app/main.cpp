@@ -10,6 +10,7 @@
 #include <cmath>
 #include <exception>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -104,8 +105,13 @@ void validate(const MeshCommand& cmd) {
   if (!cmd.report.empty()) require_folder_of(cmd.report, "--report");
 }
 
-/// The process's peak resident memory so far (getrusage ru_maxrss, KiB on Linux), in bytes.
+/// The process's peak resident memory so far, in bytes: VmHWM of /proc/self/status (this program image only),
+/// else getrusage's ru_maxrss (KiB on Linux; after exec it can include the parent's memory at fork time).
 long long peak_memory_bytes() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);) {
+    if (line.rfind("VmHWM:", 0) == 0) return std::stoll(line.substr(6)) * 1024;  // "VmHWM:    1234 kB"
+  }
   rusage usage{};
   if (getrusage(RUSAGE_SELF, &usage) != 0) return -1;
   return static_cast<long long>(usage.ru_maxrss) * 1024;

@@ -250,7 +250,7 @@ def write_doc(path, results, info, args, command, png):
               f"the fastest of {args.repeat} runs (by mesh + smooth). Stage times are the report's "
               "`time_s` (wall clock inside the process); *CLI wall* is the whole process including start-up; "
               "*CLI CPU* is its user + system time (getrusage of the child); *peak MB* is the report's `peak_memory_bytes` "
-              "(getrusage `ru_maxrss` of the whole process after writing, so it includes the input, the mesh, the "
+              "(the VmHWM peak resident set of the whole process after writing, so it includes the input, the mesh, the "
               "writer and the program itself). *2 threads* is one run with `--threads 2`; *same bytes* says whether "
               "its .msh is byte-identical to the 1-thread one.", "",
               "Gmsh: `scripts/gmsh_quad_mesh.py` (Python API, `General.NumThreads = 1`, `Mesh.MaxNumThreads2D = 1`) on "

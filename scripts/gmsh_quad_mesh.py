@@ -60,6 +60,15 @@ def loops_of(points, segments):
     return sorted(loops, key=area, reverse=True)
 
 
+def peak_memory_bytes():
+    """VmHWM of this process image (ru_maxrss can include the parent's memory at fork time)."""
+    with open("/proc/self/status") as f:
+        for line in f:
+            if line.startswith("VmHWM:"):
+                return int(line.split()[1]) * 1024
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("poly")
@@ -123,7 +132,7 @@ def main():
     json.dump({"generate_s": wall, "generate_cpu_s": cpu, "quads": count.get(3, 0), "triangles": count.get(2, 0),
                "nodes": len(node_tags), "boundary_nodes_added": added_on_boundary, "boundary_kept": boundary_kept,
                "boundary_edges": len(segments),
-               "peak_memory_bytes": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024,
+               "peak_memory_bytes": peak_memory_bytes(),
                "gmsh_version": version}, sys.stdout)
     print()
 

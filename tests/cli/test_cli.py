@@ -158,7 +158,9 @@ def mesh(exe, folder):
     r = run(exe, folder, "mesh", "square.poly", "-o", "out/h.msh", "--size", "0.1", "--report", "out/h.json")
     with open(os.path.join(folder, "out/h.json")) as f:
         report = json.load(f)
-    check(list(report) == REPORT_KEYS + ["histograms"], f"report keys {list(report)}")
+    check(list(report) == REPORT_KEYS + ["histograms", "peak_memory_bytes"], f"report keys {list(report)}")
+    check(isinstance(report["peak_memory_bytes"], int) and 2 ** 20 < report["peak_memory_bytes"] < 2 ** 32,
+          f"peak_memory_bytes {report['peak_memory_bytes']}")
     hist = report.get("histograms", {})
     check(sum(hist.get("scaled_jacobian", {}).get("counts", [])) == report["quads"], f"SJ histogram {hist}")
     angles = hist.get("angle_deg", {})
