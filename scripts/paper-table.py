@@ -138,7 +138,9 @@ def write_doc(path, rows, table, info, command, args):
         dom = f"`{r['row']['domain']}`" + (f" `--size {r['row']['size']}`" if r["row"].get("size") is not None else "")
         ours = r["mesh_s"] + r["smooth_s"]
         ratio = (p["mesh_s"] + p["smooth_s"]) / ours if ours > 0 else float("inf")
-        L.append(f"| {r['row']['shape']} | {p['elements']} | {p['nodes']} | {p['mesh_s']:.2f} | {p['smooth_s']:.2f} | {dom} | "
+        fig = r["row"].get("figure", "-")
+        shape = r["row"]["shape"] + (f" ({fig})" if fig != "-" else "")
+        L.append(f"| {shape} | {p['elements']} | {p['nodes']} | {p['mesh_s']:.2f} | {p['smooth_s']:.2f} | {dom} | "
                  f"{r['quads']} | {r['nodes']} | {ms(r['mesh_s'])} | {ms(r['smooth_s'])} | {ratio:,.0f} | "
                  f"{r['q_before']['min_scaled_jacobian']:.3f} | {q['min_scaled_jacobian']:.3f} | "
                  f"{q['mean_scaled_jacobian']:.3f} | {100 * q['fraction_angles_45_135']:.1f} % | "
@@ -146,7 +148,8 @@ def write_doc(path, rows, table, info, command, args):
     notes = [f"- {r['row']['shape']}: {r['row']['note']}." for r in rows if r["row"].get("note")]
     L += ["", "SJ is the scaled Jacobian of a quad (the minimum over its corners of cross(e1, e2) / (|e1| |e2|)); "
           "*irregular* is the share of interior nodes whose valence is not 4. The paper reports no quality numbers, "
-          "only pictures.", ""]
+          "only pictures. Figure numbers are the paper's. The paper smooths with ten iterations of successive "
+          "over-relaxation; quadsplit's *smooth* time is 10 Laplacian sweeps plus its quality optimisation.", ""]
     if notes:
         L += ["Element counts that could not be matched:", ""] + notes + [""]
     L += ["## About the hardware difference", "",
