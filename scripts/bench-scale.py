@@ -57,9 +57,11 @@ def run_timed(cmd, timeout=None):
     return p.returncode, out, err, wall, cpu
 
 
-def run_quadsplit(cli, poly, out, report, threads):
+def run_quadsplit(cli, poly, out, report, threads, timeout=None):
     rc, _, err, wall, cpu = run_timed([cli, "mesh", poly, "-o", out, "--format", "msh41b", "--threads",
-                                            str(threads), "--report", report])
+                                       str(threads), "--report", report], timeout)
+    if rc is None:
+        return {"error": f"no result within {timeout:.0f} s"}
     if rc != 0:
         return {"error": f"exit {rc}: {err.strip()}"}
     with open(report) as f:
@@ -166,11 +168,12 @@ def gmsh_table(results, shape):
             continue
         g, q = r["gmsh"], r["quadsplit"]
         if "timeout" in g:
+            bound = f"> {g['timeout'] / q['mesh_smooth_s']:.0f}" if q.get("mesh_smooth_s") else "–"
             rows.append(f"| {sci(r['target'])} | did not finish in {g['timeout']:.0f} s | | | > {g['timeout']:.0f} | | "
-                        f"{fmt(q.get('mesh_smooth_s'))} | {fmt(q.get('cpu_s'))} | > {g['timeout'] / q['mesh_smooth_s']:.0f} | |")
+                        f"{fmt(q.get('mesh_smooth_s'))} | {fmt(q.get('cpu_s'))} | {bound} | |")
             continue
-        if "error" in g:
-            rows.append(f"| {sci(r['target'])} | failed: {g['error']} |" + " |" * 8)
+        if "error" in g or "error" in q:
+            rows.append(f"| {sci(r['target'])} | failed: {g.get('error') or 'quadsplit failed'} |" + " |" * 8)
             continue
         rw = g["generate_s"] / q["mesh_smooth_s"] if q.get("mesh_smooth_s") else None
         rc = g["generate_cpu_s"] / q["cpu_s"] if q.get("cpu_s") else None
@@ -354,6 +357,7 @@ def main():
     ap.add_argument("--repeat", type=int, default=3, help="quadsplit runs per size (1-thread), the fastest kept")
     ap.add_argument("--no-threads2", action="store_true", help="skip the --threads 2 run")
     ap.add_argument("--no-gmsh", action="store_true")
+    ap.add_argument("--timeout", type=float, default=1800.0, help="seconds before a quadsplit run is killed")
     ap.add_argument("--gmsh-timeout", type=float, default=120.0)
     ap.add_argument("--gmsh-max", type=float, default=1e5, help="largest target size Gmsh is run on")
     ap.add_argument("--doc", default=os.path.join(ROOT, "docs", "benchmarks.md"))
@@ -383,14 +387,14 @@ def main():
             edges = bench_inputs.write_poly(poly, bench_inputs.domain(shape, target), name)
             out1, out2 = os.path.join(args.work, name + ".t1.msh"), os.path.join(args.work, name + ".t2.msh")
             report = os.path.join(args.work, name + ".report.json")
-            runs = [run_quadsplit(args.cli, poly, out1, report, 1) for _ in range(max(1, args.repeat))]
+            runs = [run_quadsplit(args.cli, poly, out1, report, 1, args.timeout) for _ in range(max(1, args.repeat))]
             good = [r for r in runs if "error" not in r]
             q = min(good, key=lambda r: r["mesh_smooth_s"]) if good else runs[0]
             r = {"shape": shape, "target": target, "boundary_edges": edges, "quadsplit": q}
             if "error" in q or not 0.5 * target <= q["quads"] <= 2 * target:
                 failed = True
             if good and not args.no_threads2:
-                r["quadsplit_2threads"] = run_quadsplit(args.cli, poly, out2, report, 2)
+                r["quadsplit_2threads"] = run_quadsplit(args.cli, poly, out2, report, 2, args.timeout)
                 with open(out1, "rb") as a, open(out2, "rb") as b:
                     r["identical"] = a.read() == b.read()
             for f in (out1, out2):
