@@ -146,11 +146,10 @@ std::vector<double> array_values(VtuFile& f, std::string_view tag, std::string_v
       const std::size_t data_chars = (length + 2) / 3 * 4;
       if (header_chars + data_chars > rest.size()) s.fail("truncated appended data");
       decoded = base64_decode(rest.substr(0, header_chars + data_chars), s);
+      data = {reinterpret_cast<const char*>(decoded.data()), decoded.size()};
     } else {
-      const std::string_view rest = f.appended.substr(static_cast<std::size_t>(offset));
-      decoded.assign(rest.begin(), rest.end());
+      data = f.appended.substr(static_cast<std::size_t>(offset));  // raw: read in place
     }
-    data = {reinterpret_cast<const char*>(decoded.data()), decoded.size()};
   } else {
     s.fail("unsupported DataArray format '" + format + "'");
   }

@@ -1,7 +1,19 @@
-// VTK XML UnstructuredGrid (.vtu) writer: quads (VTK_QUAD) with per-cell quality
-// and per-point boundary tags. Arrays are inline binary: base64 of a UInt64 byte
-// count followed by the data. (Raw appended data was tried first: meshio 5.0
-// mixes up arrays when a rewritten base64 offset equals a later raw offset.)
+// VTK XML UnstructuredGrid (.vtu) writers: quads (VTK_QUAD) with per-cell
+// quality and per-point boundary tags, UInt64 size headers, machine byte order.
+//
+// write_vtu (the default): every array is raw binary in <AppendedData
+// encoding="raw">, after the XML. The arrays are laid out in the *reverse* of
+// their order in the XML (the last DataArray, "types", at offset 0). meshio
+// (5.x to 7.x) reads raw appended data by re-encoding it as base64 array by
+// array in offset order and rewriting each DataArray's offset attribute in
+// place, looking the next one up by its raw offset; with the XML order, a
+// rewritten base64 offset can equal a later raw offset (it does for the
+// two-quad mesh: 1367 of the 299^2 meshes of up to 299 nodes and quads) and
+// meshio then reads the wrong array. In reverse order every array still to be
+// looked up comes before the rewritten ones in the XML, so the first match is
+// always the right one. VTK and our reader seek by offset and do not care.
+//
+// write_vtu_inline: the same arrays inline, base64 (a pure-text XML file).
 #include <array>
 #include <bit>
 #include <cstdint>
@@ -70,88 +82,162 @@ class Base64 {
   std::size_t pending_ = 0;
 };
 
-/// Writes one DataArray element: `fill(base64)` must write exactly `values` items of `item_bytes`.
-template <typename Fill>
-void data_array(detail::OutputBuffer& out, std::string_view type, std::string_view name, int components,
-                std::uint64_t values, std::uint64_t item_bytes, Fill fill) {
-  out << "        <DataArray type=\"" << type << "\" Name=\"" << name << '"';
-  if (components > 1) out << " NumberOfComponents=\"" << components << '"';
-  out << " format=\"binary\">\n          ";
-  Base64 base64(out);
-  base64.raw(static_cast<std::uint64_t>(values * item_bytes));
-  fill(base64);
-  base64.finish();
-  out << "\n        </DataArray>\n";
-}
+/// The arrays of the file, in XML order.
+enum class Array { BoundaryTag, ScaledJacobian, MinAngle, MaxAngle, AspectRatio, Points, Connectivity, Offsets, Types };
+constexpr std::size_t array_count = 9;
 
-/// Boundary tag per node: the tag of the first boundary edge touching it, -1 if none.
-std::vector<std::int32_t> node_boundary_tags(const QuadMesh& mesh) {
-  std::vector<std::int32_t> tags(mesh.nodes.size(), -1);
-  for (const TaggedEdge& e : mesh.boundary_edges) {
-    for (std::int32_t node : {e.a, e.b}) {
-      if (tags[node] == -1) tags[node] = static_cast<std::int32_t>(e.tag);
+struct ArraySpec {
+  Array id;
+  std::string_view type;
+  std::string_view name;
+  int components;
+  std::uint64_t bytes;  ///< payload, without the size header
+};
+
+/// What the arrays are made of, computed once.
+struct VtuData {
+  const QuadMesh& mesh;
+  std::vector<std::int32_t> boundary_tags;
+  std::vector<std::array<double, 2>> angles;  ///< min and max angle per quad, from one computation
+
+  explicit VtuData(const QuadMesh& m) : mesh(m), boundary_tags(m.nodes.size(), -1), angles(m.quads.size()) {
+    // Boundary tag per node: the tag of the first boundary edge touching it, -1 if none.
+    for (const TaggedEdge& e : mesh.boundary_edges) {
+      for (std::int32_t node : {e.a, e.b}) {
+        if (boundary_tags[node] == -1) boundary_tags[node] = static_cast<std::int32_t>(e.tag);
+      }
+    }
+    for (std::size_t i = 0; i < mesh.quads.size(); ++i) angles[i] = angle_range_deg(quad_points(mesh, i));
+  }
+
+  std::array<ArraySpec, array_count> specs() const {
+    const std::uint64_t n = mesh.nodes.size();
+    const std::uint64_t q = mesh.quads.size();
+    return {{{Array::BoundaryTag, "Int32", "boundary_tag", 1, 4 * n},
+             {Array::ScaledJacobian, "Float64", "scaled_jacobian", 1, 8 * q},
+             {Array::MinAngle, "Float64", "min_angle", 1, 8 * q},
+             {Array::MaxAngle, "Float64", "max_angle", 1, 8 * q},
+             {Array::AspectRatio, "Float64", "aspect_ratio", 1, 8 * q},
+             {Array::Points, "Float64", "Points", 3, 24 * n},
+             {Array::Connectivity, "Int64", "connectivity", 1, 32 * q},
+             {Array::Offsets, "Int64", "offsets", 1, 8 * q},
+             {Array::Types, "UInt8", "types", 1, q}}};
+  }
+
+  /// Writes the size header and the values of one array into `sink` (anything with raw(value)).
+  template <typename Sink>
+  void fill(const ArraySpec& spec, Sink& sink) const {
+    sink.raw(spec.bytes);
+    const std::size_t q = mesh.quads.size();
+    switch (spec.id) {
+      case Array::BoundaryTag:
+        for (std::int32_t tag : boundary_tags) sink.raw(tag);
+        return;
+      case Array::ScaledJacobian:
+        for (std::size_t i = 0; i < q; ++i) sink.raw(static_cast<double>(scaled_jacobian(quad_points(mesh, i))));
+        return;
+      case Array::MinAngle:
+        for (const auto& a : angles) sink.raw(a[0]);
+        return;
+      case Array::MaxAngle:
+        for (const auto& a : angles) sink.raw(a[1]);
+        return;
+      case Array::AspectRatio:
+        for (std::size_t i = 0; i < q; ++i) sink.raw(static_cast<double>(aspect_ratio(quad_points(mesh, i))));
+        return;
+      case Array::Points:
+        for (const Point& p : mesh.nodes) {
+          sink.raw(p.x);
+          sink.raw(p.y);
+          sink.raw(0.0);
+        }
+        return;
+      case Array::Connectivity:
+        for (const auto& quad : mesh.quads) {
+          for (std::int32_t id : quad) sink.raw(static_cast<std::int64_t>(id));
+        }
+        return;
+      case Array::Offsets:
+        for (std::uint64_t i = 1; i <= q; ++i) sink.raw(static_cast<std::int64_t>(4 * i));
+        return;
+      case Array::Types:
+        for (std::size_t i = 0; i < q; ++i) sink.raw(vtk_quad);
+        return;
     }
   }
-  return tags;
+};
+
+/// Writes the XML from <VTKFile> to </Piece>; `array(spec)` writes each DataArray element.
+template <typename WriteArray>
+void write_xml(detail::OutputBuffer& out, const VtuData& data, WriteArray array) {
+  const auto specs = data.specs();
+  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\""
+      << (std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian")
+      << "\" header_type=\"UInt64\">\n  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"" << data.mesh.nodes.size()
+      << "\" NumberOfCells=\"" << data.mesh.quads.size() << "\">\n";
+  out << "      <PointData Scalars=\"boundary_tag\">\n";
+  array(specs[0]);
+  out << "      </PointData>\n      <CellData Scalars=\"scaled_jacobian\">\n";
+  for (std::size_t i = 1; i <= 4; ++i) array(specs[i]);
+  out << "      </CellData>\n      <Points>\n";
+  array(specs[5]);
+  out << "      </Points>\n      <Cells>\n";
+  for (std::size_t i = 6; i < array_count; ++i) array(specs[i]);
+  out << "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n";
 }
 
-/// One per-quad Float64 array computed by `measure` from the quad's corners.
-template <typename Measure>
-void cell_measure(detail::OutputBuffer& out, const QuadMesh& mesh, std::string_view name, Measure measure) {
-  data_array(out, "Float64", name, 1, mesh.quads.size(), 8, [&](Base64& b) {
-    for (std::size_t i = 0; i < mesh.quads.size(); ++i) b.raw(static_cast<double>(measure(quad_points(mesh, i))));
-  });
+void open_data_array(detail::OutputBuffer& out, const ArraySpec& spec) {
+  out << "        <DataArray type=\"" << spec.type << "\" Name=\"" << spec.name << '"';
+  if (spec.components > 1) out << " NumberOfComponents=\"" << spec.components << '"';
 }
+
+/// Raw bytes straight into the buffer.
+struct RawSink {
+  detail::OutputBuffer& out;
+  template <typename T>
+  void raw(const T& value) {
+    out.raw(value);
+  }
+};
 
 }  // namespace
 
 void write_vtu(const QuadMesh& mesh, std::ostream& stream) {
-  const std::uint64_t n = mesh.nodes.size();
-  const std::uint64_t q = mesh.quads.size();
-
+  const VtuData data(mesh);
+  const auto specs = data.specs();
+  // Offsets in reverse XML order (see the file comment).
+  std::array<std::uint64_t, array_count> offset{};
+  std::uint64_t at = 0;
+  for (std::size_t i = array_count; i-- > 0;) {
+    offset[i] = at;
+    at += sizeof(std::uint64_t) + specs[i].bytes;
+  }
   detail::OutputBuffer out(stream);
-  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\""
-      << (std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian")
-      << "\" header_type=\"UInt64\">\n  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"" << n
-      << "\" NumberOfCells=\"" << q << "\">\n";
+  write_xml(out, data, [&](const ArraySpec& spec) {
+    open_data_array(out, spec);
+    out << " format=\"appended\" offset=\"" << offset[static_cast<std::size_t>(spec.id)] << "\"/>\n";
+  });
+  // meshio takes the data as the bytes between the '_' and the last line end
+  // before </AppendedData>, so a line end must follow the data.
+  out << "  <AppendedData encoding=\"raw\">\n   _";
+  RawSink sink{out};
+  for (std::size_t i = array_count; i-- > 0;) data.fill(specs[i], sink);
+  out << "\n  </AppendedData>\n</VTKFile>\n";
+  out.finish();
+}
 
-  out << "      <PointData Scalars=\"boundary_tag\">\n";
-  data_array(out, "Int32", "boundary_tag", 1, n, 4, [&](Base64& b) {
-    for (std::int32_t tag : node_boundary_tags(mesh)) b.raw(tag);
+void write_vtu_inline(const QuadMesh& mesh, std::ostream& stream) {
+  const VtuData data(mesh);
+  detail::OutputBuffer out(stream);
+  write_xml(out, data, [&](const ArraySpec& spec) {
+    open_data_array(out, spec);
+    out << " format=\"binary\">\n          ";
+    Base64 base64(out);
+    data.fill(spec, base64);
+    base64.finish();
+    out << "\n        </DataArray>\n";
   });
-  out << "      </PointData>\n      <CellData Scalars=\"scaled_jacobian\">\n";
-  cell_measure(out, mesh, "scaled_jacobian", [](const auto& c) { return scaled_jacobian(c); });
-  // Both angle arrays from one computation per quad.
-  std::vector<std::array<double, 2>> angles(mesh.quads.size());
-  for (std::size_t i = 0; i < mesh.quads.size(); ++i) angles[i] = angle_range_deg(quad_points(mesh, i));
-  data_array(out, "Float64", "min_angle", 1, q, 8, [&](Base64& b) {
-    for (const auto& a : angles) b.raw(a[0]);
-  });
-  data_array(out, "Float64", "max_angle", 1, q, 8, [&](Base64& b) {
-    for (const auto& a : angles) b.raw(a[1]);
-  });
-  cell_measure(out, mesh, "aspect_ratio", [](const auto& c) { return aspect_ratio(c); });
-  out << "      </CellData>\n      <Points>\n";
-  data_array(out, "Float64", "Points", 3, 3 * n, 8, [&](Base64& b) {
-    for (const Point& p : mesh.nodes) {
-      b.raw(p.x);
-      b.raw(p.y);
-      b.raw(0.0);
-    }
-  });
-  out << "      </Points>\n      <Cells>\n";
-  data_array(out, "Int64", "connectivity", 1, 4 * q, 8, [&](Base64& b) {
-    for (const auto& quad : mesh.quads) {
-      for (std::int32_t id : quad) b.raw(static_cast<std::int64_t>(id));
-    }
-  });
-  data_array(out, "Int64", "offsets", 1, q, 8, [&](Base64& b) {
-    for (std::uint64_t i = 1; i <= q; ++i) b.raw(static_cast<std::int64_t>(4 * i));
-  });
-  data_array(out, "UInt8", "types", 1, q, 1, [&](Base64& b) {
-    for (std::uint64_t i = 0; i < q; ++i) b.raw(vtk_quad);
-  });
-  out << "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+  out << "</VTKFile>\n";
   out.finish();
 }
 
