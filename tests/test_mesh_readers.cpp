@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "quadsplit/check.hpp"
@@ -112,7 +113,9 @@ TEST_F(mesh_readers, two_quads_in_every_readable_format) {
   const QuadMesh two = samples::two_quad_mesh();
   for (const auto& [name, format] : {std::pair{"t.msh", MeshFormat::Msh41}, std::pair{"tb.msh", MeshFormat::Msh41Binary},
                                      std::pair{"t22.msh", MeshFormat::Msh22}, std::pair{"t.vtu", MeshFormat::Vtu},
-                                     std::pair{"t.inp", MeshFormat::Abaqus}}) {
+                                     std::pair{"t.inp", MeshFormat::Abaqus}, std::pair{"ti.vtu", MeshFormat::VtuInline},
+                                     std::pair{"t.vtk", MeshFormat::VtkLegacy},
+                                     std::pair{"tb.vtk", MeshFormat::VtkLegacyBinary}}) {
     SCOPED_TRACE(name);
     expect_same_mesh(read_mesh(written(two, name, format)), two, false, false);
   }
@@ -240,6 +243,90 @@ TEST_F(mesh_readers, clockwise_quads_are_read_as_they_are_and_fail_the_check) {
   const CheckReport report = check_mesh(m);
   ASSERT_FALSE(report.ok());
   EXPECT_NE(report.problems[0].find("clockwise"), std::string::npos) << report.problems[0];
+}
+
+TEST_F(mesh_readers, vtu_raw_appended_and_inline_read_the_same) {
+  const QuadMesh grid = samples::warped_grid_mesh(13, 6);
+  MeshReadInfo info;
+  expect_same_mesh(read_mesh(written(grid, "raw.vtu", MeshFormat::Vtu), &info), grid, false, false);
+  EXPECT_EQ(info.quad_ids.back(), 13 * 6 - 1);
+  expect_same_mesh(read_mesh(written(grid, "inline.vtu", MeshFormat::VtuInline)), grid, false, false);
+}
+
+TEST_F(mesh_readers, legacy_vtk_ascii_and_binary_round_trip) {
+  const QuadMesh grid = samples::warped_grid_mesh(11, 4);
+  MeshReadInfo info;
+  expect_same_mesh(read_mesh(written(grid, "a.vtk", MeshFormat::VtkLegacy), &info), grid, false, false);
+  EXPECT_EQ(info.format, "vtk");
+  EXPECT_EQ(info.quad_ids.size(), 44u);
+  expect_same_mesh(read_mesh(written(grid, "b.vtk", MeshFormat::VtkLegacyBinary), &info), grid, false, false);
+  EXPECT_EQ(info.format, "vtk-binary");
+  EXPECT_EQ(info.quad_ids.back(), 43);
+}
+
+/// `text` with the first `from` replaced by `to` (which must be there).
+std::string replaced(const std::string& text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at == std::string::npos) return text;
+  return text.substr(0, at) + to + text.substr(at + from.size());
+}
+
+TEST_F(mesh_readers, legacy_vtk_5_layout_lines_metadata_and_fields) {
+  // As meshio 5+ writes it (CELLS n+1 m with OFFSETS and CONNECTIVITY), with a
+  // dataset FIELD, a METADATA block as VTK 9 writes, and a line cell (ignored).
+  const std::string text =
+      "# vtk DataFile Version 5.1\nwritten by hand\nASCII\nDATASET UNSTRUCTURED_GRID\n"
+      "FIELD FieldData 1\nTIME 1 1 double\n0.5\n"
+      "POINTS 6 float\n0 0 0 1 0 0 2 0 0\n0 1 0 1 1 0 2 1 0\n"
+      "METADATA\nINFORMATION 0\n\n"
+      "CELLS 4 10\nOFFSETS vtktypeint64\n0\n4\n8\n10\nCONNECTIVITY vtktypeint64\n0 1 4 3\n1 2 5 4\n0 1\n"
+      "CELL_TYPES 3\n9\n9\n3\nCELL_DATA 3\nSCALARS a int 1\nLOOKUP_TABLE default\n1 2 3\n";
+  MeshReadInfo info;
+  const QuadMesh read = read_mesh(file("m51.vtk", text), &info);
+  EXPECT_EQ(read.quads, samples::two_quad_mesh().quads);
+  EXPECT_EQ(read.nodes, samples::two_quad_mesh().nodes);
+  EXPECT_EQ(info.other_cells, 0u);
+  EXPECT_EQ(info.quad_ids, (std::vector<long long>{0, 1}));
+  // A triangle makes it "other".
+  read_mesh(file("tri.vtk", replaced(text, "9\n9\n3\n", "9\n9\n5\n")), &info);
+  EXPECT_EQ(info.other_cells, 1u);
+}
+
+TEST_F(mesh_readers, legacy_vtk_errors_name_file_and_line) {
+  const auto expect_error = [&](const std::string& name, const std::string& text, const std::string& where,
+                                const std::string& part) {
+    const std::string path = file(name, text);
+    try {
+      read_mesh(path);
+      ADD_FAILURE() << name << ": no error";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(path + where), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+    }
+  };
+  const std::string good = [&] {
+    std::ostringstream out;
+    write_vtk_legacy(samples::two_quad_mesh(), out);
+    return out.str();
+  }();
+  expect_error("empty.vtk", "", ":1", "not a legacy VTK file");
+  expect_error("poly.vtk", "# vtk DataFile Version 4.2\nt\nASCII\nDATASET POLYDATA\n", ":4", "POLYDATA");
+  expect_error("fmt.vtk", "# vtk DataFile Version 4.2\nt\nTEXT\n", ":3", "ASCII or BINARY");
+  // Truncated inside the cell list: its size no longer fits the file.
+  expect_error("cut.vtk", good.substr(0, good.find("4 1 2 5")), ":12", "CELLS size 10 is more than the rest of the file");
+  // A cell type missing: the next keyword is read as one (line 17).
+  expect_error("types.vtk", replaced(good, "9\n9\nCELL_DATA", "9\nCELL_DATA"), ":17", "expected a cell type");
+  // A garbled coordinate on line 7.
+  expect_error("garbled.vtk", replaced(good, "1 0 0\n", "x 0 0\n"), ":7", "expected a point coordinate");
+  expect_error("huge.vtk", replaced(good, "POINTS 6", "POINTS 600000000"), ":5", "more than the rest of the file");
+  expect_error("id.vtk", replaced(good, "4 1 2 5 4", "4 1 2 9 4"), "", "refers to point 9");
+  std::ostringstream binary;
+  write_vtk_legacy_binary(samples::two_quad_mesh(), binary);
+  const std::string b = binary.str();
+  expect_error("cutb.vtk", b.substr(0, b.find("CELLS") + 20), ":7", "CELLS size 10 is more than the rest of the file");
+  expect_error("cutb2.vtk", b.substr(0, b.find("CELL_TYPES") + 20), "", "file ends inside a cell type");
+  expect_error("nocells.vtk", good.substr(0, good.find("CELLS")), "", "no CELLS");
 }
 
 TEST_F(mesh_readers, errors_name_the_file) {

@@ -68,6 +68,12 @@ void expect_golden(const std::string& actual, const std::string& name) {
 
 TEST(writer_golden, msh41) { expect_golden(written(write_msh41, samples::two_quad_mesh()), "two_quads.msh"); }
 TEST(writer_golden, vtu) { expect_golden(written(write_vtu, samples::two_quad_mesh()), "two_quads.vtu"); }
+TEST(writer_golden, vtu_inline) {
+  expect_golden(written(write_vtu_inline, samples::two_quad_mesh()), "two_quads_inline.vtu");
+}
+TEST(writer_golden, vtk_legacy_binary) {
+  expect_golden(written(write_vtk_legacy_binary, samples::two_quad_mesh()), "two_quads_binary.vtk");
+}
 TEST(writer_golden, svg) { expect_golden(written(write_svg, samples::two_quad_mesh()), "two_quads.svg"); }
 TEST(writer_golden, msh41_binary) {
   expect_golden(written(write_msh41_binary, samples::two_quad_mesh()), "two_quads_binary.msh");
@@ -133,6 +139,125 @@ TEST(writer_abaqus, sixteen_ids_per_line_at_most) {
   EXPECT_EQ(line, "17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32");
   std::getline(in, line);
   EXPECT_EQ(line, "33, 34, 35, 36, 37, 38, 39, 40, 41");
+}
+
+/// Little-endian UInt64 at `at`.
+std::uint64_t le64(const std::string& s, std::size_t at) {
+  std::uint64_t v = 0;
+  for (std::size_t i = 0; i < 8; ++i) v |= std::uint64_t{static_cast<unsigned char>(s[at + i])} << (8 * i);
+  return v;
+}
+
+TEST(writer_vtu, raw_appended_arrays_in_reverse_order_of_the_xml) {
+  const QuadMesh mesh = samples::two_quad_mesh();
+  const std::string vtu = written(write_vtu, mesh);
+  ASSERT_NE(vtu.find("byte_order=\"LittleEndian\" header_type=\"UInt64\""), std::string::npos);
+  // Offsets as declared, in XML order: boundary_tag ... types.
+  std::vector<std::uint64_t> offsets;
+  for (std::size_t at = vtu.find("offset=\""); at != std::string::npos; at = vtu.find("offset=\"", at + 1)) {
+    offsets.push_back(std::stoull(vtu.substr(at + 8)));
+  }
+  // Each array is an 8-byte size and its data, from the end of the XML: types (2 bytes) at 0, offsets
+  // (16) at 10, connectivity (64) at 34, Points (144) at 106, the four measures (16 each) from 258 up,
+  // boundary_tag (24) last at 354.
+  EXPECT_EQ(offsets, (std::vector<std::uint64_t>{354, 330, 306, 282, 258, 106, 34, 10, 0}));
+  const std::size_t data = vtu.find("<AppendedData encoding=\"raw\">\n   _");
+  ASSERT_NE(data, std::string::npos);
+  const std::size_t base = data + std::string("<AppendedData encoding=\"raw\">\n   _").size();
+  EXPECT_EQ(le64(vtu, base), 2u);                        // types: 2 bytes
+  EXPECT_EQ(vtu.substr(base + 8, 2), std::string("\x09\x09"));
+  EXPECT_EQ(le64(vtu, base + offsets[0]), 6u * 4u);       // boundary_tag: 6 Int32
+  EXPECT_EQ(base + offsets[0] + 8 + 24, vtu.size() - std::string("\n  </AppendedData>\n</VTKFile>\n").size());
+  EXPECT_EQ(vtu.substr(vtu.size() - 30), "\n  </AppendedData>\n</VTKFile>\n");
+}
+
+TEST(writer_vtk_legacy, binary_is_big_endian_with_the_ascii_headers) {
+  const std::string b = written(write_vtk_legacy_binary, samples::two_quad_mesh());
+  const std::string header = "# vtk DataFile Version 4.2\nquadsplit mesh: 6 nodes, 2 quads\nBINARY\nDATASET UNSTR";
+  ASSERT_EQ(b.substr(0, header.size()), header);
+  const std::size_t cells = b.find("CELLS 2 10\n");
+  ASSERT_NE(cells, std::string::npos);
+  EXPECT_EQ(b.substr(cells + 11, 8), std::string("\0\0\0\x04\0\0\0\0", 8));  // 4, then node 0
+  const std::size_t points = b.find("POINTS 6 double\n") + 16;
+  EXPECT_EQ(b.substr(points + 24, 8), std::string("\x3f\xf0\0\0\0\0\0\0", 8));  // x of node 1 = 1.0
+  EXPECT_EQ(b[cells - 1], '\n');
+}
+
+std::string svg_with(const QuadMesh& mesh, bool tags, bool node_ids) {
+  std::ostringstream out;
+  write_svg(mesh, out, PictureOptions{tags, node_ids});
+  return out.str();
+}
+
+std::string png_with(const QuadMesh& mesh, bool tags, bool node_ids) {
+  std::ostringstream out;
+  write_png(mesh, out, PictureOptions{tags, node_ids});
+  return out.str();
+}
+
+std::size_t count(const std::string& text, const std::string& part) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+  return n;
+}
+
+TEST(writer_picture, tags_colour_edges_and_list_the_names) {
+  const QuadMesh two = samples::two_quad_mesh();
+  const std::string plain = svg_with(two, false, false);
+  EXPECT_EQ(plain, written(write_svg, two));
+  EXPECT_EQ(plain.find(">wall<"), std::string::npos);
+  const std::string tagged = svg_with(two, true, false);
+  EXPECT_NE(tagged.find("<g class=\"tags\""), std::string::npos);
+  EXPECT_NE(tagged.find(">wall</text>"), std::string::npos);
+  EXPECT_NE(tagged.find(">ends</text>"), std::string::npos);
+  EXPECT_NE(tagged.find(">leader_5 (leader)</text>"), std::string::npos);
+  // One path per tag on the mesh (two boundary, one dashed leader) and one sample each in the legend.
+  EXPECT_EQ(count(tagged, "stroke-dasharray=\"6 3\""), 2u);
+  EXPECT_EQ(count(tagged, "stroke=\"#1f77b4\""), 2u);  // the first tag: wall
+  EXPECT_EQ(tagged.find("stroke=\"#000000\" stroke-width=\"2\""), std::string::npos);  // no plain boundary
+  EXPECT_EQ(tagged.find("node-ids"), std::string::npos);
+}
+
+TEST(writer_picture, tag_names_are_escaped_and_cut) {
+  QuadMesh two = samples::two_quad_mesh();
+  two.tag_names[3] = "a<b & \"c\"";
+  two.tag_names[7] = std::string(60, 'x') + "\x01";
+  const std::string svg = svg_with(two, true, false);
+  EXPECT_NE(svg.find(">a&lt;b &amp; &quot;c&quot;</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">" + std::string(40, 'x') + "...</text>"), std::string::npos);
+  EXPECT_EQ(svg.find('\x01'), std::string::npos);
+  EXPECT_EQ(png_with(two, true, false).substr(1, 3), "PNG");
+}
+
+TEST(writer_picture, node_numbers_one_based_and_left_out_when_dense) {
+  const std::string svg = svg_with(samples::two_quad_mesh(), false, true);
+  const std::size_t group = svg.find("<g class=\"node-ids\"");
+  ASSERT_NE(group, std::string::npos);
+  const std::string ids = svg.substr(group, svg.find("</g>", group) - group);
+  EXPECT_EQ(count(ids, "<text "), 6u);
+  for (int id = 1; id <= 6; ++id) EXPECT_EQ(count(ids, "\">" + std::to_string(id) + "</text>"), 1u) << id;
+  EXPECT_EQ(count(ids, "\">0</text>"), 0u);  // 1-based
+  const QuadMesh dense = samples::warped_grid_mesh(50, 40);  // 2091 nodes
+  const std::string many = svg_with(dense, false, true);
+  EXPECT_EQ(many.find("node-ids"), std::string::npos);
+  EXPECT_NE(many.find("mean SJ 0."), std::string::npos);
+  EXPECT_NE(many.find("; node numbers left out: 2091 nodes &gt; 2000</text>"), std::string::npos);
+  const std::string limit = svg_with(samples::warped_grid_mesh(43, 45), false, true);  // 44 * 46 = 2024 nodes
+  EXPECT_EQ(limit.find("node-ids"), std::string::npos);
+  const std::string below = svg_with(samples::warped_grid_mesh(39, 49), false, true);  // 40 * 50 = 2000 nodes
+  EXPECT_EQ(count(below, "</text>\n"), 2000u + 5u);  // ids, the title, 0 / 0.5 / 1 and "scaled Jacobian"
+}
+
+TEST(writer_picture, png_changes_with_the_options) {
+  const QuadMesh grid = samples::warped_grid_mesh(8, 5);
+  const std::string plain = png_with(grid, false, false);
+  EXPECT_EQ(plain, written(write_png, grid));
+  const std::string tags = png_with(grid, true, false);
+  const std::string ids = png_with(grid, false, true);
+  EXPECT_NE(tags, plain);
+  EXPECT_NE(ids, plain);
+  EXPECT_NE(ids, tags);
+  EXPECT_EQ(png_with(grid, true, true).substr(1, 3), "PNG");
 }
 
 TEST(writer_png, header_and_size) {

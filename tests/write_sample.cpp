@@ -1,5 +1,7 @@
 // Writes the sample meshes in every format into a folder, for the reader checks
 // (tests/readers/check_readers.py):  write_sample FOLDER
+// or one row of N unit squares as .vtu:  write_sample --row N OUT.vtu
+#include <cstdint>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -7,9 +9,37 @@
 #include "quadsplit/io.hpp"
 #include "sample_meshes.hpp"
 
+namespace {
+
+/// A row of `count` unit squares, every boundary edge tag 3 (counter-clockwise).
+quadsplit::QuadMesh row_mesh(int count) {
+  quadsplit::QuadMesh m;
+  for (int j = 0; j <= 1; ++j) {
+    for (int i = 0; i <= count; ++i) m.nodes.push_back({static_cast<double>(i), static_cast<double>(j)});
+  }
+  const auto top = [count](int i) { return static_cast<std::int32_t>(count + 1 + i); };
+  for (int i = 0; i < count; ++i) m.quads.push_back({i, i + 1, top(i + 1), top(i)});
+  for (int i = 0; i < count; ++i) m.boundary_edges.push_back({i, i + 1, 3});
+  m.boundary_edges.push_back({count, top(count), 3});
+  for (int i = count; i > 0; --i) m.boundary_edges.push_back({top(i), top(i - 1), 3});
+  m.boundary_edges.push_back({top(0), 0, 3});
+  return m;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  if (argc == 4 && std::string(argv[1]) == "--row") {  // write_sample --row N OUT.vtu
+    try {
+      quadsplit::write_mesh(row_mesh(std::stoi(argv[2])), argv[3], quadsplit::MeshFormat::Vtu);
+      return 0;
+    } catch (const std::exception& e) {
+      std::cerr << "write_sample: " << e.what() << '\n';
+      return 1;
+    }
+  }
   if (argc != 2) {
-    std::cerr << "usage: write_sample FOLDER\n";
+    std::cerr << "usage: write_sample FOLDER | write_sample --row N OUT.vtu\n";
     return 2;
   }
   try {
@@ -21,6 +51,7 @@ int main(int argc, char** argv) {
       const char* suffix;
       quadsplit::MeshFormat format;
       quadsplit::AbaqusElement element;
+      bool labels = false;  ///< pictures with boundary tags and node numbers
     };
     using quadsplit::AbaqusElement;
     using quadsplit::MeshFormat;
@@ -30,10 +61,16 @@ int main(int argc, char** argv) {
         {".vtk", MeshFormat::VtkLegacy, AbaqusElement::CPS4}, {".inp", MeshFormat::Abaqus, AbaqusElement::CPS4},
         {"_s4r.inp", MeshFormat::Abaqus, AbaqusElement::S4R}, {"_cpe4.inp", MeshFormat::Abaqus, AbaqusElement::CPE4},
         {".svg", MeshFormat::Svg, AbaqusElement::CPS4},       {".png", MeshFormat::Png, AbaqusElement::CPS4},
+        {"_inline.vtu", MeshFormat::VtuInline, AbaqusElement::CPS4},
+        {"_b.vtk", MeshFormat::VtkLegacyBinary, AbaqusElement::CPS4},
+        {"_labels.svg", MeshFormat::Svg, AbaqusElement::CPS4, true},
+        {"_labels.png", MeshFormat::Png, AbaqusElement::CPS4, true},
     };
     for (const Output& o : outputs) {
       quadsplit::WriteOptions options;
       options.abaqus_element = o.element;
+      options.picture.tags = o.labels;
+      options.picture.node_ids = o.labels;
       quadsplit::write_mesh(two, folder + "/two_quads" + o.suffix, o.format, options);
       quadsplit::write_mesh(grid, folder + "/grid" + o.suffix, o.format, options);
     }

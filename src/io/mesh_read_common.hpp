@@ -45,6 +45,7 @@ QuadMesh finish_mesh(RawMesh raw, const std::string& path, MeshReadInfo* info);
 QuadMesh finish_msh(const std::string& path, const std::string& bytes, MeshReadInfo* info);
 QuadMesh finish_vtu(const std::string& path, const std::string& bytes, MeshReadInfo* info);
 QuadMesh finish_inp(const std::string& path, const std::string& bytes, MeshReadInfo* info);
+QuadMesh finish_vtk(const std::string& path, const std::string& bytes, MeshReadInfo* info);
 
 /// Reads text numbers and raw binary values from a byte range, with the
 /// position available for messages. Every failure throws InputError naming

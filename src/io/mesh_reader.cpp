@@ -147,7 +147,8 @@ QuadMesh read_mesh(const std::string& path, MeshReadInfo* info) {
   if (extension == ".msh") return detail::reading::finish_msh(path, bytes, info);
   if (extension == ".vtu") return detail::reading::finish_vtu(path, bytes, info);
   if (extension == ".inp") return detail::reading::finish_inp(path, bytes, info);
-  throw InputError("unknown mesh extension '" + extension + "': use .msh, .vtu or .inp", path);
+  if (extension == ".vtk") return detail::reading::finish_vtk(path, bytes, info);
+  throw InputError("unknown mesh extension '" + extension + "': use .msh, .vtu, .vtk or .inp", path);
 }
 
 }  // namespace quadsplit

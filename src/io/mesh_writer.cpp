@@ -73,7 +73,8 @@ struct FormatName {
 constexpr FormatName format_names[] = {
     {MeshFormat::Msh41, "msh41"},      {MeshFormat::Msh41Binary, "msh41b"}, {MeshFormat::Msh22, "msh22"},
     {MeshFormat::Vtu, "vtu"},          {MeshFormat::VtkLegacy, "vtk"},      {MeshFormat::Abaqus, "inp"},
-    {MeshFormat::Svg, "svg"},          {MeshFormat::Png, "png"},
+    {MeshFormat::Svg, "svg"},          {MeshFormat::Png, "png"},            {MeshFormat::VtuInline, "vtu-inline"},
+    {MeshFormat::VtkLegacyBinary, "vtk-binary"},
 };
 }  // namespace
 
@@ -82,7 +83,7 @@ MeshFormat format_from_name(const std::string& name) {
   for (const FormatName& f : format_names) {
     if (lower == f.name) return f.format;
   }
-  throw InputError("unknown format '" + name + "': use msh41, msh41b, msh22, vtu, vtk, inp, svg or png", "");
+  throw InputError("unknown format '" + name + "': use msh41, msh41b, msh22, vtu, vtu-inline, vtk, vtk-binary, inp, svg or png", "");
 }
 
 const char* format_name(MeshFormat format) {
@@ -131,12 +132,14 @@ void write_mesh(const QuadMesh& mesh, const std::string& path, MeshFormat format
     switch (format) {
       case MeshFormat::Msh41: write_msh41(mesh, out); return;
       case MeshFormat::Vtu: write_vtu(mesh, out); return;
-      case MeshFormat::Svg: write_svg(mesh, out); return;
+      case MeshFormat::Svg: write_svg(mesh, out, options.picture); return;
       case MeshFormat::Msh41Binary: write_msh41_binary(mesh, out); return;
       case MeshFormat::Msh22: write_msh22(mesh, out); return;
       case MeshFormat::VtkLegacy: write_vtk_legacy(mesh, out); return;
       case MeshFormat::Abaqus: write_abaqus(mesh, out, options.abaqus_element); return;
-      case MeshFormat::Png: write_png(mesh, out); return;
+      case MeshFormat::Png: write_png(mesh, out, options.picture); return;
+      case MeshFormat::VtuInline: write_vtu_inline(mesh, out); return;
+      case MeshFormat::VtkLegacyBinary: write_vtk_legacy_binary(mesh, out); return;
     }
     throw OutputError("unknown output format", "");
   });

@@ -1,9 +1,13 @@
-// Legacy VTK writer (ASCII, "DataFile Version 4.2", the classic CELLS layout
-// every VTK, ParaView, VisIt and meshio version reads): quads (VTK_QUAD) with
-// the .vtu's cell data (scaled Jacobian, minimum and maximum angle, aspect
-// ratio; the first as SCALARS, the others as FIELD arrays) and point data (boundary tag of the first boundary edge at a node, -1 if none).
+// Legacy VTK writers ("DataFile Version 4.2", the classic CELLS layout every
+// VTK, ParaView, VisIt and meshio version reads), ASCII or BINARY (big-endian,
+// as the legacy format requires): quads (VTK_QUAD) with the .vtu's cell data
+// (scaled Jacobian, minimum and maximum angle, aspect ratio; the first as
+// SCALARS, the others as FIELD arrays) and point data (boundary tag of the
+// first boundary edge at a node, -1 if none).
 #include <array>
+#include <bit>
 #include <cstdint>
+#include <cstring>
 #include <string_view>
 #include <vector>
 
@@ -14,29 +18,61 @@
 namespace quadsplit {
 namespace {
 
-template <typename Measure>
-void cell_scalars(detail::OutputBuffer& out, const QuadMesh& mesh, std::string_view name, Measure measure) {
-  out << "SCALARS " << name << " double 1\nLOOKUP_TABLE default\n";
-  for (std::size_t i = 0; i < mesh.quads.size(); ++i) out << static_cast<double>(measure(quad_points(mesh, i))) << '\n';
-}
+/// Writes values as text (each followed by its separator) or as big-endian binary.
+class Values {
+ public:
+  Values(detail::OutputBuffer& out, bool binary) : out_(out), binary_(binary) {}
 
-}  // namespace
+  template <typename T>
+  void put(T value, char separator) {
+    if (!binary_) {
+      out_ << value << separator;
+      return;
+    }
+    unsigned char bytes[sizeof(T)];
+    std::memcpy(bytes, &value, sizeof(T));
+    if constexpr (std::endian::native == std::endian::little) {
+      for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(bytes[i], bytes[sizeof(T) - 1 - i]);
+    }
+    out_.bytes(bytes, sizeof(T));
+  }
+  /// Binary data blocks end with a line end before the next keyword.
+  void end_block() {
+    if (binary_) out_ << '\n';
+  }
 
-void write_vtk_legacy(const QuadMesh& mesh, std::ostream& stream) {
+ private:
+  detail::OutputBuffer& out_;
+  bool binary_;
+};
+
+void write_legacy(const QuadMesh& mesh, std::ostream& stream, bool binary) {
   const std::size_t n = mesh.nodes.size();
   const std::size_t q = mesh.quads.size();
 
   detail::OutputBuffer out(stream);
-  out << "# vtk DataFile Version 4.2\nquadsplit mesh: " << n << " nodes, " << q
-      << " quads\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS " << n << " double\n";
-  for (const Point& p : mesh.nodes) out << p.x << ' ' << p.y << " 0\n";
+  Values v(out, binary);
+  out << "# vtk DataFile Version 4.2\nquadsplit mesh: " << n << " nodes, " << q << " quads\n"
+      << (binary ? "BINARY" : "ASCII") << "\nDATASET UNSTRUCTURED_GRID\nPOINTS " << n << " double\n";
+  for (const Point& p : mesh.nodes) {
+    v.put(p.x, ' ');
+    v.put(p.y, ' ');
+    v.put(0.0, '\n');
+  }
+  v.end_block();
   out << "CELLS " << q << ' ' << 5 * q << '\n';
-  for (const auto& quad : mesh.quads) out << "4 " << quad[0] << ' ' << quad[1] << ' ' << quad[2] << ' ' << quad[3] << '\n';
+  for (const auto& quad : mesh.quads) {
+    v.put(std::int32_t{4}, ' ');
+    for (std::size_t k = 0; k < 4; ++k) v.put(static_cast<std::int32_t>(quad[k]), k < 3 ? ' ' : '\n');
+  }
+  v.end_block();
   out << "CELL_TYPES " << q << '\n';
-  for (std::size_t i = 0; i < q; ++i) out << "9\n";
+  for (std::size_t i = 0; i < q; ++i) v.put(std::int32_t{9}, '\n');
+  v.end_block();
   if (q > 0) {
-    out << "CELL_DATA " << q << '\n';
-    cell_scalars(out, mesh, "scaled_jacobian", [](const auto& c) { return scaled_jacobian(c); });
+    out << "CELL_DATA " << q << "\nSCALARS scaled_jacobian double 1\nLOOKUP_TABLE default\n";
+    for (std::size_t i = 0; i < q; ++i) v.put(static_cast<double>(scaled_jacobian(quad_points(mesh, i))), '\n');
+    v.end_block();
     // The other measures as FIELD arrays: VTK's legacy reader skips every
     // SCALARS section after the first unless asked to read them all.
     std::vector<std::array<double, 2>> angles(q);
@@ -44,10 +80,12 @@ void write_vtk_legacy(const QuadMesh& mesh, std::ostream& stream) {
     out << "FIELD FieldData 3\n";
     for (std::size_t k = 0; k < 2; ++k) {
       out << (k == 0 ? "min_angle" : "max_angle") << " 1 " << q << " double\n";
-      for (const auto& a : angles) out << a[k] << '\n';
+      for (const auto& a : angles) v.put(a[k], '\n');
+      v.end_block();
     }
     out << "aspect_ratio 1 " << q << " double\n";
-    for (std::size_t i = 0; i < q; ++i) out << aspect_ratio(quad_points(mesh, i)) << '\n';
+    for (std::size_t i = 0; i < q; ++i) v.put(static_cast<double>(aspect_ratio(quad_points(mesh, i))), '\n');
+    v.end_block();
   }
   if (n > 0) {
     std::vector<std::int32_t> tags(n, -1);
@@ -57,9 +95,16 @@ void write_vtk_legacy(const QuadMesh& mesh, std::ostream& stream) {
       }
     }
     out << "POINT_DATA " << n << "\nSCALARS boundary_tag int 1\nLOOKUP_TABLE default\n";
-    for (std::int32_t tag : tags) out << tag << '\n';
+    for (std::int32_t tag : tags) v.put(tag, '\n');
+    v.end_block();
   }
   out.finish();
 }
+
+}  // namespace
+
+void write_vtk_legacy(const QuadMesh& mesh, std::ostream& stream) { write_legacy(mesh, stream, false); }
+
+void write_vtk_legacy_binary(const QuadMesh& mesh, std::ostream& stream) { write_legacy(mesh, stream, true); }
 
 }  // namespace quadsplit

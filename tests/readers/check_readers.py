@@ -5,9 +5,16 @@ Usage: check_readers.py WRITE_SAMPLE_EXECUTABLE
 
 The executable writes the sample meshes of tests/sample_meshes.hpp (two_quads
 and a warped 20x10 grid) into a temporary folder in every format (MSH 4.1
-ASCII .msh, 4.1 binary _b.msh, 2.2 _22.msh, .vtu, legacy .vtk, Abaqus .inp
-with CPS4, _s4r.inp, _cpe4.inp, .svg, .png); this script then checks them
-with gmsh's Python API, meshio, VTK and rsvg-convert.
+ASCII .msh, 4.1 binary _b.msh, 2.2 _22.msh, .vtu (raw appended), _inline.vtu
+(inline base64), legacy .vtk (ASCII) and _b.vtk (binary), Abaqus .inp with
+CPS4, _s4r.inp, _cpe4.inp, .svg, .png, and _labels.svg / _labels.png with
+boundary tags and node numbers); this script then checks them with gmsh's
+Python API, meshio, VTK and rsvg-convert.
+
+The raw appended .vtu is the case meshio used to get wrong: it re-encodes raw
+data as base64 array by array and rewrites offsets in place, so a rewritten
+offset equal to a later raw offset swapped arrays (the two-quad mesh had one).
+The arrays are therefore compared value by value with VTK's reading.
 
 meshio 5.0 (Debian 12) knows the Abaqus types CPS4 and S4R but not CPE4 or
 CAX4, so _cpe4.inp is checked as text only.
@@ -169,9 +176,9 @@ class MeshioMsh(unittest.TestCase):
 
 
 class MeshioVtk(unittest.TestCase):
-    def check(self, name):
+    def check(self, name, variant=".vtk"):
         want = EXPECTED[name]
-        mesh = meshio.read(path(name, ".vtk"))
+        mesh = meshio.read(path(name, variant))
         self.assertEqual(mesh.points.shape, (want["nodes"], 3))
         self.assertEqual(len(mesh.cells_dict["quad"]), want["quads"])
         xml = meshio.read(path(name, ".vtu"))
@@ -186,6 +193,10 @@ class MeshioVtk(unittest.TestCase):
 
     def test_grid(self):
         self.check("grid")
+
+    def test_binary(self):
+        self.check("two_quads", "_b.vtk")
+        self.check("grid", "_b.vtk")
 
 
 class MeshioAbaqus(unittest.TestCase):
@@ -244,9 +255,9 @@ class MeshioAbaqus(unittest.TestCase):
 
 
 class MeshioVtu(unittest.TestCase):
-    def check(self, name):
+    def check(self, name, variant=".vtu"):
         want = EXPECTED[name]
-        mesh = meshio.read(path(name, ".vtu"))
+        mesh = meshio.read(path(name, variant))
         self.assertEqual(mesh.points.shape, (want["nodes"], 3))
         self.assertEqual(len(mesh.cells_dict["quad"]), want["quads"])
         for field in ("scaled_jacobian", "min_angle", "max_angle", "aspect_ratio"):
@@ -258,6 +269,14 @@ class MeshioVtu(unittest.TestCase):
         # Coordinates are exact: the text .msh and the binary .vtu agree bit for bit.
         msh = meshio.read(path(name, ".msh"))
         self.assertTrue(np.array_equal(msh.points, mesh.points))
+        self.assertTrue(np.array_equal(msh.cells_dict["quad"], mesh.cells_dict["quad"]))
+        # Every array as VTK reads it (VTK seeks by offset, so swapped arrays would show).
+        grid = VtkVtu.read_grid(self, path(name, variant))
+        for field in ("scaled_jacobian", "min_angle", "max_angle", "aspect_ratio"):
+            theirs = VtkVtu.array(grid.GetCellData().GetArray(field))
+            np.testing.assert_array_equal(mesh.cell_data_dict[field]["quad"], theirs, err_msg=field)
+        np.testing.assert_array_equal(tags, VtkVtu.array(grid.GetPointData().GetArray("boundary_tag")))
+        return mesh
 
     def test_two_quads(self):
         self.check("two_quads")
@@ -265,16 +284,45 @@ class MeshioVtu(unittest.TestCase):
     def test_grid(self):
         self.check("grid")
 
+    def test_raw_appended_and_inline_agree(self):
+        for name in ("two_quads", "grid"):
+            with open(path(name, ".vtu"), "rb") as f:
+                self.assertIn(b'<AppendedData encoding="raw">', f.read())
+            raw = self.check(name)
+            inline = self.check(name, "_inline.vtu")
+            for field in ("scaled_jacobian", "min_angle", "max_angle", "aspect_ratio"):
+                np.testing.assert_array_equal(raw.cell_data_dict[field]["quad"], inline.cell_data_dict[field]["quad"])
+
+    def test_raw_appended_layouts_that_used_to_collide(self):
+        # Rows of 1 to 12 quads: with the arrays in XML order, meshio's offsets collided for 1, 2 and 11.
+        for quads in range(1, 13):
+            out = path(f"row{quads}", ".vtu")
+            subprocess.run([WRITE_SAMPLE, "--row", str(quads), out], check=True)
+            mesh = meshio.read(out)
+            self.assertEqual(len(mesh.cells_dict["quad"]), quads)
+            self.assertEqual(mesh.cells_dict["quad"].tolist(),
+                             [[i, i + 1, quads + 2 + i, quads + 1 + i] for i in range(quads)])
+            self.assertEqual(mesh.point_data["boundary_tag"].tolist(), [3] * (2 * quads + 2))
+            np.testing.assert_array_equal(mesh.cell_data_dict["aspect_ratio"]["quad"], np.ones(quads))
+
 
 class VtkVtu(unittest.TestCase):
-    def read(self, name):
+    @staticmethod
+    def read_grid(test, file):
         reader = vtk.vtkXMLUnstructuredGridReader()
         errors = []
         reader.AddObserver("ErrorEvent", lambda *args: errors.append(args))
-        reader.SetFileName(path(name, ".vtu"))
+        reader.SetFileName(file)
         reader.Update()
-        self.assertEqual(errors, [])
+        test.assertEqual(errors, [])
         return reader.GetOutput()
+
+    @staticmethod
+    def array(a):
+        return np.array([a.GetValue(i) for i in range(a.GetNumberOfTuples())])
+
+    def read(self, name, variant=".vtu"):
+        return self.read_grid(self, path(name, variant))
 
     def vtk_quality(self, grid, measure):
         quality = vtk.vtkMeshQuality()
@@ -288,9 +336,9 @@ class VtkVtu(unittest.TestCase):
         array = grid.GetCellData().GetArray(field)
         return np.array([array.GetValue(i) for i in range(array.GetNumberOfTuples())])
 
-    def check(self, name):
+    def check(self, name, variant=".vtu"):
         want = EXPECTED[name]
-        grid = self.read(name)
+        grid = self.read(name, variant)
         self.assertEqual(grid.GetNumberOfPoints(), want["nodes"])
         self.assertEqual(grid.GetNumberOfCells(), want["quads"])
         self.assertEqual({grid.GetCellType(i) for i in range(grid.GetNumberOfCells())}, {vtk.VTK_QUAD})
@@ -305,6 +353,10 @@ class VtkVtu(unittest.TestCase):
     def test_grid(self):
         self.check("grid")
 
+    def test_inline(self):
+        self.check("two_quads", "_inline.vtu")
+        self.check("grid", "_inline.vtu")
+
     def test_grid_quality_varies(self):
         # Guards the comparison above against a trivially uniform mesh.
         sj = self.ours(self.read("grid"), "scaled_jacobian")
@@ -313,11 +365,17 @@ class VtkVtu(unittest.TestCase):
 
 class VtkLegacy(unittest.TestCase):
     def test_grid(self):
+        self.check(".vtk")
+
+    def test_grid_binary(self):
+        self.check("_b.vtk")
+
+    def check(self, variant):
         want = EXPECTED["grid"]
         reader = vtk.vtkUnstructuredGridReader()
         errors = []
         reader.AddObserver("ErrorEvent", lambda *args: errors.append(args))
-        reader.SetFileName(path("grid", ".vtk"))
+        reader.SetFileName(path("grid", variant))
         reader.Update()
         self.assertEqual(errors, [])
         grid = reader.GetOutput()
@@ -362,6 +420,11 @@ class Png(unittest.TestCase):
             reader.Update()
             self.assertEqual(reader.GetOutput().GetDimensions()[:2], (width, height))
 
+    def test_labels_change_the_png(self):
+        for name in ("two_quads", "grid"):
+            with open(path(name, ".png"), "rb") as a, open(path(name, "_labels.png"), "rb") as b:
+                self.assertNotEqual(a.read(), b.read())
+
 
 class Svg(unittest.TestCase):
     def check(self, name):
@@ -383,6 +446,22 @@ class Svg(unittest.TestCase):
 
     def test_grid(self):
         self.check("grid")
+
+    def test_labels(self):
+        ns = "{http://www.w3.org/2000/svg}"
+        for name, tags in (("two_quads", ["wall", "ends", "leader_5 (leader)"]),
+                           ("grid", ["bottom", "right", "top", "boundary_4", "cut (leader)"])):
+            svg = path(name, "_labels.svg")
+            root = ET.parse(svg).getroot()
+            groups = {g.get("class"): g for g in root.iter(ns + "g") if g.get("class")}
+            self.assertEqual([t.text for t in groups["tags"].iter(ns + "text")], ["tags"] + tags)
+            ids = [int(t.text) for t in groups["node-ids"].iter(ns + "text")]
+            self.assertEqual(ids, list(range(1, EXPECTED[name]["nodes"] + 1)))
+            png = path(name, "_labels_rsvg.png")
+            r = subprocess.run(["rsvg-convert", "-o", png, svg], capture_output=True)
+            self.assertEqual((r.returncode, r.stderr), (0, b""))
+            with open(png, "rb") as f:
+                self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
 
 
 if __name__ == "__main__":
