@@ -1,4 +1,4 @@
-// `quadsplit check`: reads a quad mesh (.msh 4.1/2.2, .vtu, .inp) with the
+// `quadsplit check`: reads a quad mesh (.msh 4.1/2.2, .vtu, .vtk, .inp) with the
 // project's own readers, runs check_mesh (with --poly against the domain too)
 // and prints the quality summary and the worst quads.
 #include "check_command.hpp"
@@ -58,8 +58,9 @@ bool reverse_if_all_clockwise(QuadMesh& mesh) {
 
 CLI::App* add_check_command(CLI::App& app, CheckCommand& cmd) {
   CLI::App* check = app.add_subcommand(
-      "check", "Read a quad mesh (.msh 4.1/2.2, .vtu, .inp), check it and print its quality.");
-  check->add_option("MESH", cmd.mesh, "mesh file: Gmsh .msh (4.1 or 2.2, ASCII or binary), VTK .vtu or Abaqus .inp")
+      "check", "Read a quad mesh (.msh 4.1/2.2, .vtu, .vtk, .inp), check it and print its quality.");
+  check->add_option("MESH", cmd.mesh, "mesh file: Gmsh .msh (4.1 or 2.2, ASCII or binary), VTK .vtu, legacy VTK .vtk (ASCII or binary) "
+                    "or Abaqus .inp")
       ->required();
   check->add_option("--poly,--domain", cmd.poly,
                     "also check against this domain (.poly or .json): nodes, edges, boundary, area");

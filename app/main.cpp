@@ -1,5 +1,7 @@
 // quadsplit command-line tool:
 //   quadsplit mesh INPUT.poly|INPUT.json -o OUT [--size H] [--smooth N] [--threads N] [--report REPORT.json]
+//   quadsplit INPUT -o OUT [...]    (the same: `mesh` is the default subcommand)
+//   quadsplit check MESH [--poly INPUT] [--report CHECK.json]
 // Exit codes: 0 success; 2 bad input or options; 1 meshing, output or other failure.
 #include <CLI/CLI.hpp>
 
@@ -40,6 +42,8 @@ struct MeshCommand {
   std::string report;  ///< empty: no report
   std::string format;          ///< --format; empty: from the extension
   std::string abaqus_element;  ///< --abaqus-element; empty: CPS4
+  bool picture_tags = false;      ///< --picture-tags
+  bool picture_node_ids = false;  ///< --picture-node-ids
 };
 
 /// The output format: --format if given, else the extension's.
@@ -50,6 +54,8 @@ quadsplit::MeshFormat output_format(const MeshCommand& cmd) {
 quadsplit::WriteOptions write_options(const MeshCommand& cmd) {
   quadsplit::WriteOptions options;
   if (!cmd.abaqus_element.empty()) options.abaqus_element = quadsplit::abaqus_element_from_name(cmd.abaqus_element);
+  options.picture.tags = cmd.picture_tags;
+  options.picture.node_ids = cmd.picture_node_ids;
   return options;
 }
 
@@ -98,6 +104,12 @@ void validate(const MeshCommand& cmd) {
   write_options(cmd);
   if (!cmd.abaqus_element.empty() && format != quadsplit::MeshFormat::Abaqus) {
     throw quadsplit::InputError("--abaqus-element applies only to Abaqus output (.inp or --format inp)", "");
+  }
+  if ((cmd.picture_tags || cmd.picture_node_ids) && format != quadsplit::MeshFormat::Svg &&
+      format != quadsplit::MeshFormat::Png) {
+    throw quadsplit::InputError(std::string(cmd.picture_tags ? "--picture-tags" : "--picture-node-ids") +
+                                    " applies only to pictures (.svg, .png or --format svg|png)",
+                                "");
   }
   require_folder_of(cmd.output, "-o");
   if (!cmd.report.empty()) require_folder_of(cmd.report, "--report");
@@ -165,11 +177,16 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   mesh->add_option("-o,--output", cmd.output,
-                   "output: .msh (Gmsh 4.1), .vtu (VTK XML), .vtk (legacy VTK), .inp (Abaqus), .svg or .png (picture)")
+                   "output: .msh (Gmsh 4.1), .vtu (VTK XML, raw appended), .vtk (legacy VTK), .inp (Abaqus), .svg or .png (picture)")
       ->required();
   mesh->add_option("--format", cmd.format,
-                   "output format instead of the extension's: msh41, msh41b (binary), msh22, vtu, vtk, inp, svg, png");
+                   "output format instead of the extension's: msh41, msh41b (binary), msh22, vtu, vtu-inline (base64), vtk, "
+                   "vtk-binary, inp, svg, png");
   mesh->add_option("--abaqus-element", cmd.abaqus_element, "Abaqus element type: CPS4 (default), CPE4, CAX4 or S4R");
+  mesh->add_flag("--picture-tags", cmd.picture_tags,
+                 "pictures: colour boundary and leader edges by tag, with a legend of the tag names");
+  mesh->add_flag("--picture-node-ids", cmd.picture_node_ids,
+                 "pictures: write node numbers (1-based, as in .msh/.inp); left out above 2000 nodes");
   CLI::Option* size = mesh->add_option(
       "--size", cmd.size,
       "target boundary edge length (.poly: default keeps the segments; .json: replaces the file's default size)");
@@ -180,8 +197,20 @@ int main(int argc, char** argv) {
   quadsplit::cli::CheckCommand check_cmd;
   CLI::App* check = quadsplit::cli::add_check_command(app, check_cmd);
 
+  app.footer("Without a subcommand, `quadsplit INPUT -o OUT [options]` is `quadsplit mesh INPUT -o OUT [options]`.");
+  // `mesh` is the default subcommand: put it in front unless the first argument
+  // is a subcommand or --help / --version.
+  std::vector<char*> args(argv, argv + argc);
+  static char mesh_name[] = "mesh";
+  if (argc > 1) {
+    const std::string first = argv[1];
+    if (first != "mesh" && first != "check" && first != "-h" && first != "--help" && first != "--version") {
+      args.insert(args.begin() + 1, mesh_name);
+    }
+  }
+
   try {
-    app.parse(argc, argv);
+    app.parse(static_cast<int>(args.size()), args.data());
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);  // --help, --version
     print_diagnostic("error", e.what());

@@ -6,11 +6,14 @@ Usage: test_cli.py errors|mesh|check QUADSPLIT_EXECUTABLE
 errors: bad options and inputs exit 2 with exactly one stderr line
         "quadsplit: error: ..." and leave no file behind; --help/--version exit 0.
 mesh:   a square meshes to every format with a report; exits 77 (skipped)
-        while mesh() is not implemented yet. Also every --format, --abaqus-element
-        and the report's histograms.
+        while mesh() is not implemented yet. Also every --format, --abaqus-element,
+        the picture options (rendered by rsvg-convert), the report's histograms
+        and `quadsplit INPUT -o OUT` without the `mesh` subcommand.
 check:  `quadsplit check` on our own outputs (with and without --poly), on
         quad meshes written by Gmsh itself (its Python API, every MSH variant
-        and .inp), on an invalid mesh (exit 1) and unreadable files (exit 2).
+        and .inp), on legacy .vtk files written by us and by meshio (4.2 and
+        5.1, ASCII and binary), on an invalid mesh (exit 1) and unreadable or
+        truncated files (exit 2, the error naming file and line).
 """
 import json
 import os
@@ -81,6 +84,11 @@ def errors(exe, folder):
         "check without mesh": ["check"],
         "check missing mesh": ["check", "absent.msh"],
         "check unreadable mesh": ["check", "garbage.poly"],
+        "picture tags on msh": ["mesh", "square.poly", "-o", "out/m.msh", "--picture-tags"],
+        "node ids on vtu": ["square.poly", "-o", "out/m.vtu", "--picture-node-ids"],
+        "no subcommand, unknown extension": ["square.poly", "-o", "out/m.txt"],
+        "no subcommand, missing -o": ["square.poly"],
+        "no subcommand, unknown option": ["--bogus", "square.poly", "-o", "out/m.msh"],
     }
     expected_text = {
         "size zero": "--size",
@@ -92,6 +100,10 @@ def errors(exe, folder):
         "abaqus element on msh": "--abaqus-element",
         "unknown abaqus element": "C3D8",
         "check missing mesh": "absent.msh",
+        "picture tags on msh": "--picture-tags applies only to pictures",
+        "node ids on vtu": "--picture-node-ids applies only to pictures",
+        "no subcommand, unknown extension": "unknown output extension '.txt'",
+        "no subcommand, unknown option": "--bogus",
     }
     before = files_in(folder)
     for name, args in cases.items():
@@ -107,7 +119,8 @@ def errors(exe, folder):
 
     r = run(exe, folder, "--version")
     check(r.returncode == 0 and r.stdout.startswith("quadsplit "), f"--version: {r.returncode} {r.stdout!r}")
-    for args, text in ((["--help"], "mesh"), (["mesh", "--help"], "--size")):
+    for args, text in ((["--help"], "Without a subcommand"), (["mesh", "--help"], "--picture-tags"),
+                       (["check", "--help"], ".vtk")):
         r = run(exe, folder, *args)
         check(r.returncode == 0 and text in r.stdout, f"{args}: {r.returncode} {r.stdout!r}")
 
@@ -124,13 +137,13 @@ def mesh(exe, folder):
         check(files_in(os.path.join(folder, "out")) == [], "a failed run left files behind")
         print("skipped: mesh() is not implemented yet")
         return SKIP
-    for ext, magic in ((".msh", "$MeshFormat\n4.1 0 8\n"), (".vtu", "<?xml"), (".svg", "<?xml")):
+    for ext, magic in ((".msh", b"$MeshFormat\n4.1 0 8\n"), (".vtu", b"<?xml"), (".svg", b"<?xml")):
         out = f"out/m{ext}"
         r = run(exe, folder, "mesh", "square.poly", "-o", out, "--report", "out/r.json", "--smooth", "2",
                 "--threads", "1")
         check(r.returncode == 0, f"{ext}: exit {r.returncode}, stderr {r.stderr!r}")
         check(len(r.stdout.splitlines()) == 1 and " quads, " in r.stdout, f"{ext}: summary {r.stdout!r}")
-        with open(os.path.join(folder, out)) as f:
+        with open(os.path.join(folder, out), "rb") as f:
             check(f.read(len(magic)) == magic, f"{out} does not start with {magic!r}")
         with open(os.path.join(folder, "out/r.json")) as f:
             report = json.load(f)
@@ -146,6 +159,8 @@ def mesh(exe, folder):
         (["-o", "out/f.msh", "--format", "msh22"], b"$MeshFormat\n2.2 0 8\n"),
         (["-o", "out/f.msh", "--format", "msh41b"], b"$MeshFormat\n4.1 1 8\n"),
         (["-o", "out/f.data", "--format", "VTU"], b"<?xml"),
+        (["-o", "out/fi.vtu", "--format", "vtu-inline"], b"<?xml"),
+        (["-o", "out/fb.vtk", "--format", "vtk-binary"], b"# vtk DataFile Version 4.2\nquadsplit mesh: "),
         (["-o", "out/s4r.inp", "--abaqus-element", "S4R"], b"*HEADING\n"),
     )
     for args, magic in formats:
@@ -155,6 +170,52 @@ def mesh(exe, folder):
             check(f.read(len(magic)) == magic, f"{args}: does not start with {magic!r}")
     with open(os.path.join(folder, "out/s4r.inp")) as f:
         check("*ELEMENT, TYPE=S4R, ELSET=DOMAIN" in f.read(), "S4R element type missing")
+    with open(os.path.join(folder, "out/f.data"), "rb") as f:
+        check(b'<AppendedData encoding="raw">' in f.read(), "vtu: raw appended data is the default")
+    with open(os.path.join(folder, "out/fi.vtu"), "rb") as f:
+        text = f.read()
+        check(b'format="binary"' in text and b"AppendedData" not in text, "vtu-inline: inline base64")
+    with open(os.path.join(folder, "out/fb.vtk"), "rb") as f:
+        check(b"\nBINARY\n" in f.read(200), "vtk-binary: BINARY header")
+
+    # Without the subcommand: the same as `quadsplit mesh`, options in any order.
+    same = []
+    for args in (["mesh", "square.poly", "-o", "out/sub.msh"], ["square.poly", "-o", "out/nosub.msh"],
+                 ["-o", "out/nosub2.msh", "--smooth", "10", "square.poly"]):
+        r = run(exe, folder, *args)
+        check(r.returncode == 0 and " quads, " in r.stdout, f"{args}: exit {r.returncode}, {r.stdout!r} {r.stderr!r}")
+        with open(os.path.join(folder, args[args.index("-o") + 1]), "rb") as f:
+            same.append(f.read())
+    check(len(set(same)) == 1 and len(same[0]) > 100, "quadsplit IN -o OUT differs from quadsplit mesh IN -o OUT")
+
+    # Pictures with boundary tags and node numbers.
+    pictures = {}
+    for name, options in (("plain", []), ("tags", ["--picture-tags"]), ("ids", ["--picture-node-ids"]),
+                          ("both", ["--picture-tags", "--picture-node-ids"])):
+        for ext in (".svg", ".png"):
+            out = f"out/pic_{name}{ext}"
+            r = run(exe, folder, "square.poly", "-o", out, "--size", "0.25", *options)
+            check(r.returncode == 0, f"picture {out}: exit {r.returncode}, {r.stderr!r}")
+            with open(os.path.join(folder, out), "rb") as f:
+                pictures[name + ext] = f.read()
+    svg = pictures["both.svg"].decode()
+    for tag in range(1, 5):
+        check(f">boundary_{tag}</text>" in svg, f"tagged SVG lacks boundary_{tag}")
+    check('<g class="node-ids"' in svg and ">1</text>" in svg, "SVG lacks node numbers")
+    check('class="node-ids"' not in pictures["tags.svg"].decode(), "--picture-tags alone drew node numbers")
+    check(">boundary_1<" not in pictures["ids.svg"].decode(), "--picture-node-ids alone drew the tag legend")
+    check(len({pictures[n + ".png"] for n in ("plain", "tags", "ids", "both")}) == 4, "PNGs do not differ by option")
+    for name in ("plain", "tags", "ids", "both"):
+        r = subprocess.run(["rsvg-convert", "-o", os.path.join(folder, f"out/rsvg_{name}.png"),
+                            os.path.join(folder, f"out/pic_{name}.svg")], capture_output=True, timeout=60)
+        check(r.returncode == 0 and r.stderr == b"", f"rsvg-convert {name}: {r.returncode} {r.stderr!r}")
+        with open(os.path.join(folder, f"out/rsvg_{name}.png"), "rb") as f:
+            check(f.read(8) == b"\x89PNG\r\n\x1a\n", f"rsvg-convert {name}: not a PNG")
+    r = run(exe, folder, "square.poly", "-o", "out/dense.svg", "--size", "0.01", "--picture-node-ids")
+    with open(os.path.join(folder, "out/dense.svg")) as f:
+        dense = f.read()
+    check(r.returncode == 0 and "node numbers left out" in dense and 'class="node-ids"' not in dense,
+          "a dense mesh's node numbers must be left out with a note")
     r = run(exe, folder, "mesh", "square.poly", "-o", "out/h.msh", "--size", "0.1", "--report", "out/h.json")
     with open(os.path.join(folder, "out/h.json")) as f:
         report = json.load(f)
@@ -221,7 +282,27 @@ def check_command(exe, folder):
     for fmt in ("msh41b", "msh22", "vtu", "inp"):
         out = {"msh41b": "out/q_b.msh", "msh22": "out/q_22.msh", "vtu": "out/q.vtu", "inp": "out/q.inp"}[fmt]
         run(exe, folder, "mesh", "square.poly", "-o", out, "--size", "0.1", "--format", fmt)
-    for out in ("out/q.msh", "out/q_b.msh", "out/q_22.msh", "out/q.vtu", "out/q.inp"):
+    for fmt, out in (("vtk", "out/q.vtk"), ("vtk-binary", "out/q_b.vtk"), ("vtu-inline", "out/q_i.vtu")):
+        run(exe, folder, "mesh", "square.poly", "-o", out, "--size", "0.1", "--format", fmt)
+    # Legacy .vtk as meshio writes it: 5.1 (its default) and 4.2, binary and ASCII.
+    import meshio
+    q = meshio.read(os.path.join(folder, "out/q.msh"))
+    q = meshio.Mesh(q.points, [("quad", q.cells_dict["quad"])])
+    meshio_vtk = []
+    for version in ("5.1", "4.2"):
+        for binary in (True, False):
+            out = f"out/meshio_{version.replace('.', '')}{'b' if binary else 'a'}.vtk"
+            # meshio 7 registers "vtk" as its 5.1 writer and "vtk42" as the 4.2 one ("vtk51" is 4.2 too).
+            meshio.write(os.path.join(folder, out), q, file_format="vtk" if version == "5.1" else "vtk42",
+                         binary=binary)
+            with open(os.path.join(folder, out), "rb") as f:
+                head = f.read(120)
+            check(head.startswith(f"# vtk DataFile Version {version}\n".encode())
+                  and (b"\nBINARY\n" in head) == binary, f"meshio wrote {head!r} for {out}")
+            meshio_vtk.append(out)
+    reference = None
+    for out in ["out/q.msh", "out/q_b.msh", "out/q_22.msh", "out/q.vtu", "out/q_i.vtu", "out/q.inp", "out/q.vtk",
+                "out/q_b.vtk"] + meshio_vtk:
         r = run(exe, folder, "check", out, "--poly", "square.poly", "--size", "0.1", "--report", "out/check.json")
         check(r.returncode == 0, f"check {out}: exit {r.returncode}, {r.stdout!r} {r.stderr!r}")
         check("valid: yes" in r.stdout, f"check {out}: {r.stdout!r}")
@@ -234,6 +315,29 @@ def check_command(exe, folder):
         check(report["valid"] is True and report["problems"] == [], f"check {out}: report {report}")
         check(len(report["worst_quads"]) == 5, f"check {out}: worst {report['worst_quads']}")
         check(sum(report["histograms"]["scaled_jacobian"]["counts"]) == report["quads"], f"{out}: histogram")
+        if reference is None:
+            reference = v
+        check((v.get("min"), v.get("mean")) == (reference.get("min"), reference.get("mean")),
+              f"check {out}: min/mean {v.get('min')} {v.get('mean')} differ from the .msh's")
+
+    # A truncated and a garbled .vtk: exit 2, one error line naming the file and line, no crash.
+    with open(os.path.join(folder, "out/q.vtk")) as f:
+        text = f.read()
+    with open(os.path.join(folder, "out/cut.vtk"), "w") as f:
+        f.write(text[:text.index("CELL_TYPES") - 7])
+    lines_before = text[:text.index("CELL_TYPES") - 7].count("\n")
+    with open(os.path.join(folder, "out/garbled.vtk"), "w") as f:
+        f.write(text.replace("CELLS", "CELSL", 1))
+    with open(os.path.join(folder, "out/q_b.vtk"), "rb") as f:
+        data = f.read()
+    with open(os.path.join(folder, "out/cut_b.vtk"), "wb") as f:
+        f.write(data[:len(data) // 3])
+    for out, where in (("out/cut.vtk", f"out/cut.vtk:{lines_before + 1}: "), ("out/garbled.vtk", "out/garbled.vtk:"),
+                       ("out/cut_b.vtk", "out/cut_b.vtk:")):
+        r = run(exe, folder, "check", out)
+        check(r.returncode == 2 and r.stderr.startswith("quadsplit: error: ") and len(r.stderr.splitlines()) == 1
+              and where in r.stderr, f"check {out}: {r.returncode} {r.stderr!r}, want {where!r}")
+        check(r.stdout == "", f"check {out}: stdout {r.stdout!r}")
 
     # The domain check catches a mesh of another domain.
     with open(os.path.join(folder, "wide.poly"), "w") as f:
