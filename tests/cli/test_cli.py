@@ -12,7 +12,7 @@ mesh:   a square meshes to every format with a report; exits 77 (skipped)
 check:  `quadsplit check` on our own outputs (with and without --poly), on
         quad meshes written by Gmsh itself (its Python API, every MSH variant
         and .inp), on legacy .vtk files written by us and by meshio (4.2 and
-        5.1, ASCII and binary), on an invalid mesh (exit 1) and unreadable or
+        5.1, ASCII and binary) and by VTK 9 (binary), on an invalid mesh (exit 1) and unreadable or
         truncated files (exit 2, the error naming file and line).
 """
 import json
@@ -300,6 +300,20 @@ def check_command(exe, folder):
             check(head.startswith(f"# vtk DataFile Version {version}\n".encode())
                   and (b"\nBINARY\n" in head) == binary, f"meshio wrote {head!r} for {out}")
             meshio_vtk.append(out)
+    # ... and as VTK 9 writes it (5.1 layout, binary), from our .vtu. (VTK's ASCII
+    # writer rounds coordinates to 11 digits, so they no longer match the domain.)
+    import vtk
+    reader = vtk.vtkXMLUnstructuredGridReader()
+    reader.SetFileName(os.path.join(folder, "out/q.vtu"))
+    reader.Update()
+    for binary in (True,):
+        out = f"out/vtk9_{'b' if binary else 'a'}.vtk"
+        writer = vtk.vtkUnstructuredGridWriter()
+        writer.SetInputData(reader.GetOutput())
+        writer.SetFileName(os.path.join(folder, out))
+        writer.SetFileTypeToBinary() if binary else writer.SetFileTypeToASCII()
+        check(writer.Write() == 1, f"VTK could not write {out}")
+        meshio_vtk.append(out)
     reference = None
     for out in ["out/q.msh", "out/q_b.msh", "out/q_22.msh", "out/q.vtu", "out/q_i.vtu", "out/q.inp", "out/q.vtk",
                 "out/q_b.vtk"] + meshio_vtk:
