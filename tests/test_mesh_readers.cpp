@@ -72,6 +72,14 @@ void expect_same_mesh(const QuadMesh& read, const QuadMesh& original, bool tags,
   EXPECT_TRUE(check_mesh(read).ok());
 }
 
+/// `text` with the first `from` replaced by `to` (which must be there).
+std::string replaced(const std::string& text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at == std::string::npos) return text;
+  return text.substr(0, at) + to + text.substr(at + from.size());
+}
+
 TEST_F(mesh_readers, msh_variants_round_trip_with_tags_and_names) {
   const QuadMesh grid = samples::warped_grid_mesh(12, 7);
   for (const auto& [name, format, tag] : {std::tuple{"a.msh", MeshFormat::Msh41, "msh41"},
@@ -176,6 +184,13 @@ TEST_F(mesh_readers, vtu_ascii_and_appended_raw) {
   EXPECT_EQ(info.unused_nodes, 1u);  // the vertex cell's point
   EXPECT_EQ(info.other_cells, 0u);   // vertices are not counted
   EXPECT_TRUE(check_mesh(m).ok());
+  // Numbers that are no valid offsets, ids or types are errors or other cells, never conversions of NaN.
+  for (const auto& [from, to] : {std::pair{"\">4 5</", "\">nan 5</"}, std::pair{"\">4 5</", "\">1e300 5</"},
+                                 std::pair{"\">0 1 2 3 4</", "\">0 nan 2 3 4</"}}) {
+    EXPECT_THROW(read_mesh(file("bad.vtu", replaced(ascii, from, to))), InputError) << to;
+  }
+  read_mesh(file("type.vtu", replaced(ascii, "\">9 1</", "\">9 1e300</")), &info);
+  EXPECT_EQ(info.other_cells, 1u);
 
   // Appended raw data, UInt32 headers: points (4 x 3 Float64), connectivity, offsets (Int64), types.
   std::string data;
@@ -264,14 +279,6 @@ TEST_F(mesh_readers, legacy_vtk_ascii_and_binary_round_trip) {
   EXPECT_EQ(info.quad_ids.back(), 43);
 }
 
-/// `text` with the first `from` replaced by `to` (which must be there).
-std::string replaced(const std::string& text, const std::string& from, const std::string& to) {
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at == std::string::npos) return text;
-  return text.substr(0, at) + to + text.substr(at + from.size());
-}
-
 TEST_F(mesh_readers, legacy_vtk_5_layout_lines_metadata_and_fields) {
   // As meshio 5+ writes it (CELLS n+1 m with OFFSETS and CONNECTIVITY), with a
   // dataset FIELD, a METADATA block as VTK 9 writes, and a line cell (ignored).
@@ -327,6 +334,8 @@ TEST_F(mesh_readers, legacy_vtk_errors_name_file_and_line) {
   expect_error("cutb.vtk", b.substr(0, b.find("CELLS") + 20), ":7", "CELLS size 10 is more than the rest of the file");
   expect_error("cutb2.vtk", b.substr(0, b.find("CELL_TYPES") + 20), "", "file ends inside a cell type");
   expect_error("nocells.vtk", good.substr(0, good.find("CELLS")), "", "no CELLS");
+  expect_error("nan.vtk", replaced(good, "CELL_TYPES 2\n9\n", "CELL_TYPES 2\nnan\n"), ":16", "a cell type must be a whole number");
+  expect_error("big.vtk", replaced(good, "4 1 2 5 4", "4 1 2 1e300 4"), ":14", "a cell list entry must be a whole number");
 }
 
 TEST_F(mesh_readers, errors_name_the_file) {

@@ -47,6 +47,12 @@ QuadMesh finish_vtu(const std::string& path, const std::string& bytes, MeshReadI
 QuadMesh finish_inp(const std::string& path, const std::string& bytes, MeshReadInfo* info);
 QuadMesh finish_vtk(const std::string& path, const std::string& bytes, MeshReadInfo* info);
 
+/// A VTK cell type read as a number: the type, or -1 when it is no whole number in 0..255.
+inline int vtk_cell_type(double value) {
+  return value >= 0 && value <= 255 && value == static_cast<double>(static_cast<int>(value)) ? static_cast<int>(value)
+                                                                                            : -1;
+}
+
 /// Reads text numbers and raw binary values from a byte range, with the
 /// position available for messages. Every failure throws InputError naming
 /// the file and the line.

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <bit>
 #include <cctype>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -75,12 +76,20 @@ class LegacyFile {
     return static_cast<std::size_t>(n);
   }
 
-  /// `n` values of type `t` as doubles (exact for integers below 2^53).
-  std::vector<double> values(const ValueType& t, std::size_t n, const char* what) {
+  /// `n` values of type `t` as doubles (exact for integers below 2^53); with
+  /// `whole`, each must be a whole number of at most 2^53 (the error names its line).
+  std::vector<double> values(const ValueType& t, std::size_t n, const char* what, bool whole = false) {
     std::vector<double> out;
     out.reserve(n);
+    const auto check = [&](double x) {
+      // |x| <= 2^53 first (NaN fails it), so the conversion is defined.
+      if (whole && (!(std::abs(x) <= 9007199254740992.0) || x != static_cast<double>(static_cast<std::int64_t>(x)))) {
+        s_.fail(std::string(what) + " must be a whole number");
+      }
+      return x;
+    };
     if (!binary_) {
-      for (std::size_t i = 0; i < n; ++i) out.push_back(s_.real(what));
+      for (std::size_t i = 0; i < n; ++i) out.push_back(check(s_.real(what)));
       return out;
     }
     const bool swap = std::endian::native == std::endian::little;  // legacy binary is big-endian
@@ -103,22 +112,14 @@ class LegacyFile {
           default: v = s_.binary<std::uint8_t>(swap, what); break;
         }
       }
-      out.push_back(v);
+      out.push_back(check(v));
     }
     return out;
   }
 
   /// Integer values: every one must be a whole number.
   std::vector<double> integers(const ValueType& t, std::size_t n, const char* what) {
-    const std::size_t at = s_.position();
-    std::vector<double> v = values(t, n, what);
-    for (double x : v) {
-      if (x != static_cast<double>(static_cast<std::int64_t>(x))) {
-        s_.seek(at);
-        s_.fail(std::string(what) + " must be whole numbers");
-      }
-    }
-    return v;
+    return values(t, n, what, true);
   }
 
   /// Skips "FIELD name k" and its k arrays.
@@ -312,7 +313,7 @@ QuadMesh finish_vtk(const std::string& path, const std::string& bytes, MeshReadI
     if (from < 0 || to < from || to > static_cast<double>(connectivity.size())) s.fail("bad cell offsets");
     const auto start = static_cast<std::size_t>(from);
     const auto end = static_cast<std::size_t>(to);
-    const int type = static_cast<int>(types[c]);
+    const int type = vtk_cell_type(types[c]);
     const bool low_dimension = type == 1 || type == 2 || type == 3 || type == 4 || type == 21 || type == 35;
     if (type == 9 && end - start == 4) {
       std::array<std::int64_t, 4> q{};

@@ -296,15 +296,20 @@ QuadMesh finish_vtu(const std::string& path, const std::string& bytes, MeshReadI
   if (offsets.size() != cells || types.size() != cells) s.fail("<Cells> needs offsets and types for every cell");
   std::size_t start = 0;
   for (std::size_t c = 0; c < cells; ++c) {
+    // Written so that NaN fails too, before any conversion.
+    if (!(offsets[c] >= static_cast<double>(start) && offsets[c] <= static_cast<double>(connectivity.size()))) {
+      s.fail("bad cell offsets");
+    }
     const auto end = static_cast<std::size_t>(offsets[c]);
-    if (offsets[c] < 0 || end < start || end > connectivity.size()) s.fail("bad cell offsets");
-    const int type = static_cast<int>(types[c]);
+    const int type = vtk_cell_type(types[c]);
     const bool low_dimension = type == 1 || type == 2 || type == 3 || type == 4 || type == 21 || type == 35;
     if (type == 9 && end - start == 4) {
       std::array<std::int64_t, 4> q{};
       for (std::size_t k = 0; k < 4; ++k) {
         const double id = connectivity[start + k];
-        if (id < 0 || id >= static_cast<double>(points)) s.fail("cell " + std::to_string(c) + " refers to a missing point");
+        if (!(id >= 0 && id < static_cast<double>(points)) || id != static_cast<double>(static_cast<std::int64_t>(id))) {
+          s.fail("cell " + std::to_string(c) + " refers to a missing point");
+        }
         q[k] = static_cast<std::int64_t>(id);
       }
       raw.quads.push_back(q);
