@@ -177,11 +177,12 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   mesh->add_option("-o,--output", cmd.output,
-                   "output: .msh (Gmsh 4.1), .vtu (VTK XML, raw appended), .vtk (legacy VTK), .inp (Abaqus), .svg or .png (picture)")
+                   "output: .msh (Gmsh 4.1), .vtu (VTK XML, raw appended), .vtk (legacy VTK), .inp (Abaqus), "
+                   ".svg or .png (picture)")
       ->required();
   mesh->add_option("--format", cmd.format,
-                   "output format instead of the extension's: msh41, msh41b (binary), msh22, vtu, vtu-inline (base64), vtk, "
-                   "vtk-binary, inp, svg, png");
+                   "output format instead of the extension's: msh41, msh41b (binary), msh22, vtu, "
+                   "vtu-inline (base64), vtk, vtk-binary, inp, svg, png");
   mesh->add_option("--abaqus-element", cmd.abaqus_element, "Abaqus element type: CPS4 (default), CPE4, CAX4 or S4R");
   mesh->add_flag("--picture-tags", cmd.picture_tags,
                  "pictures: colour boundary and leader edges by tag, with a legend of the tag names");

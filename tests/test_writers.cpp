@@ -229,6 +229,21 @@ TEST(writer_picture, tag_names_are_escaped_and_cut) {
   EXPECT_EQ(png_with(two, true, false).substr(1, 3), "PNG");
 }
 
+TEST(writer_picture, long_tag_lists_are_cut_in_the_legend) {
+  QuadMesh grid = samples::warped_grid_mesh(20, 10);  // 60 boundary edges
+  for (std::size_t i = 0; i < grid.boundary_edges.size(); ++i) grid.boundary_edges[i].tag = static_cast<int>(100 + i);
+  const std::string svg = svg_with(grid, true, false);
+  const std::size_t legend = svg.find("<g class=\"tags\"");
+  ASSERT_NE(legend, std::string::npos);
+  const std::string entries = svg.substr(legend, svg.find("</g>", legend) - legend);
+  EXPECT_EQ(count(entries, "<path "), 24u);
+  EXPECT_NE(entries.find(">boundary_100</text>"), std::string::npos);
+  EXPECT_NE(entries.find(">+ 37 more tags</text>"), std::string::npos);  // 60 boundary + 1 leader - 24
+  // Every tag is drawn on the mesh: 60 boundary paths and the dashed leader (not in the cut legend).
+  EXPECT_EQ(count(svg, "stroke-width=\"3\" stroke-linecap"), 60u);
+  EXPECT_EQ(count(svg, "stroke-width=\"3\" stroke-dasharray=\"6 3\" stroke-linecap"), 1u);
+}
+
 TEST(writer_picture, node_numbers_one_based_and_left_out_when_dense) {
   const std::string svg = svg_with(samples::two_quad_mesh(), false, true);
   const std::size_t group = svg.find("<g class=\"node-ids\"");

@@ -83,7 +83,8 @@ MeshFormat format_from_name(const std::string& name) {
   for (const FormatName& f : format_names) {
     if (lower == f.name) return f.format;
   }
-  throw InputError("unknown format '" + name + "': use msh41, msh41b, msh22, vtu, vtu-inline, vtk, vtk-binary, inp, svg or png", "");
+  throw InputError(
+      "unknown format '" + name + "': use msh41, msh41b, msh22, vtu, vtu-inline, vtk, vtk-binary, inp, svg or png", "");
 }
 
 const char* format_name(MeshFormat format) {
