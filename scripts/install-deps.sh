@@ -3,7 +3,7 @@
 #   install-deps.sh build   compilers, CMake and libraries
 #   install-deps.sh test    the above plus the real readers used by the tests
 set -euo pipefail
-build_pkgs=(g++ cmake ninja-build pkg-config libgtest-dev libgmock-dev libbenchmark-dev libcairo2-dev
+build_pkgs=(g++ cmake ninja-build pkg-config libgtest-dev libgmock-dev libbenchmark-dev libcairo2-dev zlib1g-dev
             libcli11-dev nlohmann-json3-dev)
 test_pkgs=(python3 python3-numpy python3-scipy python3-meshio python3-gmsh python3-vtk9 librsvg2-bin)
 want=("${build_pkgs[@]}")

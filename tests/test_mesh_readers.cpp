@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <bit>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -361,7 +362,25 @@ TEST_F(mesh_readers, errors_name_the_file) {
                "$Elements\n1\n1 3 0 1 2 3 4\n$EndElements\n",
                "not planar");
   expect_error("x.vtu", "<VTKFile type=\"PolyData\">", "UnstructuredGrid");
-  expect_error("z.vtu", "<VTKFile type=\"UnstructuredGrid\" compressor=\"vtkZLibDataCompressor\">", "compressed");
+  expect_error("z.vtu", "<VTKFile type=\"UnstructuredGrid\" compressor=\"vtkLZMADataCompressor\">",
+               "compressor 'vtkLZMADataCompressor' is not supported");
+  {
+    // zlib: a header of one 8-byte block stored in 4 bytes that are no zlib stream.
+    std::string garbled = "<VTKFile type=\"UnstructuredGrid\" compressor=\"vtkZLibDataCompressor\" "
+                          "header_type=\"UInt32\" byte_order=\"LittleEndian\"><UnstructuredGrid>"
+                          "<Piece NumberOfPoints=\"1\" NumberOfCells=\"0\"><Points><DataArray type=\"Float64\" "
+                          "NumberOfComponents=\"3\" format=\"appended\" offset=\"0\"/></Points><Cells></Cells>"
+                          "</Piece></UnstructuredGrid><AppendedData encoding=\"raw\">_";
+    for (std::uint32_t v : {1u, 24u, 24u, 4u}) garbled.append(reinterpret_cast<const char*>(&v), 4);
+    garbled += "abcd\n</AppendedData></VTKFile>\n";
+    if (std::endian::native == std::endian::little) expect_error("zg.vtu", garbled, "does not inflate");
+    std::string huge = garbled;
+    const std::uint32_t big = 4000000000u;
+    for (std::size_t item : {1, 2}) {  // block size and last block size
+      huge.replace(huge.find(">_") + 2 + 4 * item, 4, reinterpret_cast<const char*>(&big), 4);
+    }
+    if (std::endian::native == std::endian::little) expect_error("zh.vtu", huge, "compressed DataArray header claims");
+  }
   expect_error("e.inp", "nothing here\n", "no keyword");
   expect_error("n.inp", "*NODE\n1, 0, 0\n*ELEMENT, TYPE=CPS4\n1, 1, 2, 3, 4\n", "node 2");
   expect_error("m.obj", "", "unknown mesh extension");

@@ -95,8 +95,8 @@ struct MeshReadInfo {
 };
 
 /// Read a quad mesh back: Gmsh .msh (4.1 ASCII or binary, 2.2 ASCII or
-/// binary), VTK XML .vtu (uncompressed: ascii, inline binary or appended
-/// data), legacy VTK .vtk (ASCII or binary, classic or 5.x cell layout) or
+/// binary), VTK XML .vtu (uncompressed or zlib: ascii, inline binary or
+/// appended data), legacy VTK .vtk (ASCII or binary, classic or 5.x cell layout) or
 /// Abaqus .inp. Nodes no quad uses are dropped; boundary_edges are
 /// the edges used by one quad, oriented with it, tagged from the file's line
 /// elements (MSH physical curve, else entity) or Abaqus surfaces (1, 2, ...

@@ -1,6 +1,7 @@
-// VTK XML UnstructuredGrid (.vtu) reader for quad meshes, uncompressed:
-// DataArrays in ascii, inline binary (base64, UInt32 or UInt64 size header,
-// header and data encoded together or apart) or appended (raw or base64).
+// VTK XML UnstructuredGrid (.vtu) reader for quad meshes, uncompressed or
+// zlib-compressed (VTK's and meshio's default): DataArrays in ascii, inline
+// binary (base64, UInt32 or UInt64 headers, header and data encoded together
+// or apart) or appended (raw or base64).
 // Reads Points, Cells (connectivity, offsets, types); VTK_QUAD (9) cells are
 // kept, other 2D and 3D cells counted, vertices, lines and poly-lines skipped.
 #include <algorithm>
@@ -11,6 +12,8 @@
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include <zlib.h>
 
 #include "io/mesh_read_common.hpp"
 
@@ -84,7 +87,117 @@ struct VtuFile {
   std::size_t header_bytes = 4;
   std::string_view appended;  ///< bytes after the '_' of <AppendedData>
   bool appended_base64 = false;
+  bool zlib = false;  ///< compressor="vtkZLibDataCompressor"
 };
+
+/// Storage behind a DataArray's bytes: base64-decoded text, inflated blocks.
+struct ArrayBytes {
+  std::vector<unsigned char> decoded;
+  std::vector<unsigned char> inflated;
+};
+
+std::string_view view_of(const std::vector<unsigned char>& bytes) {
+  return {reinterpret_cast<const char*>(bytes.data()), bytes.size()};
+}
+
+/// Base64 characters of `bytes` bytes.
+std::size_t base64_chars(std::uint64_t bytes) { return static_cast<std::size_t>((bytes + 2) / 3 * 4); }
+
+/// One header item (UInt32 or UInt64, the file's byte order) at `at` of `data`.
+std::uint64_t header_item(const VtuFile& f, std::string_view data, std::size_t at) {
+  if (at > data.size()) f.s.fail("truncated DataArray header");
+  Scanner h(data.substr(at), f.s.path());
+  return f.header_bytes == 8 ? h.binary<std::uint64_t>(f.swap, "the DataArray header")
+                             : h.binary<std::uint32_t>(f.swap, "the DataArray header");
+}
+
+/// Bytes of the header (and, compressed, the stored size of the data) from its first items.
+std::pair<std::uint64_t, std::uint64_t> header_and_data_size(const VtuFile& f, std::string_view header) {
+  const std::uint64_t first = header_item(f, header, 0);
+  if (!f.zlib) return {f.header_bytes, first};
+  // zlib: blocks, block size, last block size, then each block's compressed size.
+  if (first > header.size()) f.s.fail("truncated DataArray header");
+  const std::uint64_t header_size = (3 + first) * f.header_bytes;
+  std::uint64_t stored = 0;
+  for (std::uint64_t b = 0; b < first && (3 + b + 1) * f.header_bytes <= header.size(); ++b) {
+    stored += header_item(f, header, static_cast<std::size_t>((3 + b) * f.header_bytes));
+  }
+  return {header_size, stored};
+}
+
+/// The values' bytes of a zlib-compressed array: header, then the blocks.
+std::string_view inflate_blocks(const VtuFile& f, std::string_view data, std::vector<unsigned char>& out) {
+  const Scanner& s = f.s;
+  const std::uint64_t blocks = header_item(f, data, 0);
+  if (blocks > data.size() / f.header_bytes) s.fail("truncated compressed DataArray header");
+  const std::uint64_t block_size = header_item(f, data, f.header_bytes);
+  const std::uint64_t last_size = header_item(f, data, 2 * f.header_bytes);
+  const std::uint64_t last = blocks == 0 ? 0 : (last_size == 0 ? block_size : last_size);
+  std::size_t at = static_cast<std::size_t>((3 + blocks) * f.header_bytes);
+  if (at > data.size()) s.fail("truncated compressed DataArray header");
+  // zlib expands at most about 1032 times; a larger claim is a garbled header.
+  const std::uint64_t total = blocks == 0 ? 0 : (blocks - 1) * block_size + last;
+  if (last > block_size || total > 1032 * static_cast<std::uint64_t>(data.size()) + 1024) {
+    s.fail("compressed DataArray header claims " + std::to_string(total) + " bytes");
+  }
+  out.resize(static_cast<std::size_t>(total));
+  std::size_t written = 0;
+  for (std::uint64_t b = 0; b < blocks; ++b) {
+    const std::uint64_t stored = header_item(f, data, static_cast<std::size_t>((3 + b) * f.header_bytes));
+    if (stored > data.size() - at) s.fail("compressed DataArray data end early");
+    const std::uint64_t want = b + 1 == blocks ? last : block_size;
+    uLongf length = static_cast<uLongf>(want);
+    const int status = ::uncompress(out.data() + written, &length, reinterpret_cast<const Bytef*>(data.data() + at),
+                                    static_cast<uLong>(stored));
+    if (status != Z_OK || length != want) s.fail("a compressed DataArray block does not inflate (zlib)");
+    written += static_cast<std::size_t>(want);
+    at += static_cast<std::size_t>(stored);
+  }
+  return view_of(out);
+}
+
+/// The values' bytes of a binary or appended DataArray (header removed, inflated if compressed).
+std::string_view array_payload(const VtuFile& f, std::string_view tag, std::string_view body, const std::string& format,
+                               ArrayBytes& bytes) {
+  const Scanner& s = f.s;
+  std::string_view data;  // header and data as stored
+  if (format == "binary") {
+    // Header and data encoded together or apart: the decoder joins them.
+    bytes.decoded = base64_decode(body, s);
+    data = view_of(bytes.decoded);
+  } else if (format == "appended") {
+    const auto offset_text = attribute(tag, "offset");
+    if (!offset_text) s.fail("appended DataArray without offset");
+    Scanner o(*offset_text, s.path());
+    const std::int64_t offset = o.integer("offset");
+    if (offset < 0 || static_cast<std::size_t>(offset) > f.appended.size()) s.fail("DataArray offset past the data");
+    std::string_view rest = f.appended.substr(static_cast<std::size_t>(offset));
+    if (f.appended_base64) {
+      rest = rest.substr(0, rest.find('<'));
+      // The header is encoded on its own: its first item tells its length, then the data's.
+      const auto first = base64_decode(rest.substr(0, std::min(base64_chars(f.header_bytes), rest.size())), s);
+      std::uint64_t header_size = f.header_bytes;
+      if (f.zlib) header_size = (3 + header_item(f, view_of(first), 0)) * f.header_bytes;
+      const std::size_t header_chars = base64_chars(header_size);
+      if (header_chars > rest.size()) s.fail("truncated appended data");
+      const auto header = base64_decode(rest.substr(0, header_chars), s);
+      // Header and data encoded apart take at most these characters, together fewer; a
+      // short array is caught below by its sizes.
+      const std::uint64_t stored = header_and_data_size(f, view_of(header)).second;
+      const std::size_t chars = header_chars + std::min(base64_chars(stored), rest.size() - header_chars);
+      bytes.decoded = base64_decode(rest.substr(0, chars), s);
+      data = view_of(bytes.decoded);
+    } else {
+      data = rest;  // raw: read in place
+    }
+  } else {
+    s.fail("unsupported DataArray format '" + format + "'");
+  }
+  if (f.zlib) return inflate_blocks(f, data, bytes.inflated);
+  const std::uint64_t length = header_item(f, data, 0);
+  if (length > data.size() - f.header_bytes) s.fail("DataArray size does not fit its data");
+  return data.substr(f.header_bytes, static_cast<std::size_t>(length));
+}
 
 /// Numbers of one DataArray as doubles (exact for integers below 2^53).
 std::vector<double> array_values(VtuFile& f, std::string_view tag, std::string_view body, std::size_t expected) {
@@ -117,47 +230,11 @@ std::vector<double> array_values(VtuFile& f, std::string_view tag, std::string_v
   else if (type == "UInt8") item = 1;
   else s.fail("unsupported DataArray type '" + type + "'");
 
-  std::vector<unsigned char> decoded;
-  std::string_view data;
-  if (format == "binary") {
-    decoded = base64_decode(body, s);
-    data = {reinterpret_cast<const char*>(decoded.data()), decoded.size()};
-  } else if (format == "appended") {
-    const auto offset_text = attribute(tag, "offset");
-    if (!offset_text) s.fail("appended DataArray without offset");
-    Scanner o(*offset_text, s.path());
-    const std::int64_t offset = o.integer("offset");
-    if (offset < 0 || static_cast<std::size_t>(offset) > f.appended.size()) s.fail("DataArray offset past the data");
-    if (f.appended_base64) {
-      std::string_view rest = f.appended.substr(static_cast<std::size_t>(offset));
-      rest = rest.substr(0, rest.find('<'));
-      // The header is encoded on its own; decode it first to know the data length.
-      const std::size_t header_chars = (f.header_bytes + 2) / 3 * 4;
-      const auto header = base64_decode(rest.substr(0, std::min(header_chars, rest.size())), s);
-      if (header.size() < f.header_bytes) s.fail("truncated appended data");
-      std::uint64_t length = 0;
-      if (f.header_bytes == 8) {
-        Scanner h({reinterpret_cast<const char*>(header.data()), 8}, s.path());
-        length = h.binary<std::uint64_t>(f.swap, "the array size");
-      } else {
-        Scanner h({reinterpret_cast<const char*>(header.data()), 4}, s.path());
-        length = h.binary<std::uint32_t>(f.swap, "the array size");
-      }
-      const std::size_t data_chars = (length + 2) / 3 * 4;
-      if (header_chars + data_chars > rest.size()) s.fail("truncated appended data");
-      decoded = base64_decode(rest.substr(0, header_chars + data_chars), s);
-      data = {reinterpret_cast<const char*>(decoded.data()), decoded.size()};
-    } else {
-      data = f.appended.substr(static_cast<std::size_t>(offset));  // raw: read in place
-    }
-  } else {
-    s.fail("unsupported DataArray format '" + format + "'");
-  }
-  Scanner d(data, s.path());
-  const std::uint64_t length =
-      f.header_bytes == 8 ? d.binary<std::uint64_t>(f.swap, "the array size") : d.binary<std::uint32_t>(f.swap, "the array size");
-  if (length > data.size() - f.header_bytes || length % item != 0) s.fail("DataArray size does not fit its data");
-  const std::size_t n = length / item;
+  ArrayBytes bytes;
+  const std::string_view payload = array_payload(f, tag, body, format, bytes);
+  if (payload.size() % item != 0) s.fail("DataArray size does not fit its data");
+  Scanner d(payload, s.path());
+  const std::size_t n = payload.size() / item;
   for (std::size_t i = 0; i < n; ++i) {
     double v = 0.0;
     if (is_float) {
@@ -246,7 +323,12 @@ QuadMesh finish_vtu(const std::string& path, const std::string& bytes, MeshReadI
   if (file_at == std::string_view::npos) s.fail("not a VTK XML file: no <VTKFile>");
   const std::string_view file_tag = xml.substr(file_at, xml.find('>', file_at) - file_at);
   if (attribute(file_tag, "type").value_or("") != "UnstructuredGrid") s.fail("not an UnstructuredGrid .vtu");
-  if (attribute(file_tag, "compressor")) s.fail("compressed .vtu files are not supported");
+  if (const auto compressor = attribute(file_tag, "compressor")) {
+    if (*compressor != "vtkZLibDataCompressor") {
+      s.fail("compressor '" + std::string(*compressor) + "' is not supported (only vtkZLibDataCompressor)");
+    }
+    f.zlib = true;
+  }
   const bool big = attribute(file_tag, "byte_order").value_or("LittleEndian") == "BigEndian";
   f.swap = big != (std::endian::native == std::endian::big);
   f.header_bytes = attribute(file_tag, "header_type").value_or("UInt32") == "UInt64" ? 8 : 4;

@@ -314,8 +314,31 @@ def check_command(exe, folder):
         writer.SetFileTypeToBinary() if binary else writer.SetFileTypeToASCII()
         check(writer.Write() == 1, f"VTK could not write {out}")
         meshio_vtk.append(out)
+    # .vtu as VTK writes it (zlib by default: appended base64, inline binary, appended raw; and uncompressed)
+    # and as meshio writes it (zlib inline binary by default; and uncompressed).
+    other_vtu = []
+    for mode in ("default", "binary", "raw", "none"):
+        out = f"out/vtk9_{mode}.vtu"
+        writer = vtk.vtkXMLUnstructuredGridWriter()
+        writer.SetInputData(reader.GetOutput())
+        writer.SetFileName(os.path.join(folder, out))
+        if mode == "binary":
+            writer.SetDataModeToBinary()
+        elif mode == "raw":
+            writer.EncodeAppendedDataOff()
+        elif mode == "none":
+            writer.SetCompressorTypeToNone()
+        check(writer.Write() == 1, f"VTK could not write {out}")
+        other_vtu.append(out)
+    with open(os.path.join(folder, "out/vtk9_default.vtu"), "rb") as f:
+        head = f.read(400)
+    check(b'compressor="vtkZLibDataCompressor"' in head, f"VTK's default .vtu is not zlib-compressed: {head!r}")
+    for compression in ("zlib", None):
+        out = f"out/meshio_{compression}.vtu"
+        meshio.write(os.path.join(folder, out), q, compression=compression)
+        other_vtu.append(out)
     reference = None
-    for out in ["out/q.msh", "out/q_b.msh", "out/q_22.msh", "out/q.vtu", "out/q_i.vtu", "out/q.inp", "out/q.vtk",
+    for out in other_vtu + ["out/q.msh", "out/q_b.msh", "out/q_22.msh", "out/q.vtu", "out/q_i.vtu", "out/q.inp", "out/q.vtk",
                 "out/q_b.vtk"] + meshio_vtk:
         r = run(exe, folder, "check", out, "--poly", "square.poly", "--size", "0.1", "--report", "out/check.json")
         check(r.returncode == 0, f"check {out}: exit {r.returncode}, {r.stdout!r} {r.stderr!r}")
