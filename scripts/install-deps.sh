@@ -4,7 +4,7 @@
 #   install-deps.sh test    the above plus the real readers used by the tests
 #   install-deps.sh bench   the above plus Gmsh and matplotlib for `make bench-scale` / `make paper`
 set -euo pipefail
-build_pkgs=(g++ cmake ninja-build pkg-config libgtest-dev libgmock-dev libbenchmark-dev libcairo2-dev
+build_pkgs=(g++ cmake ninja-build pkg-config libgtest-dev libgmock-dev libbenchmark-dev libcairo2-dev zlib1g-dev
             libcli11-dev nlohmann-json3-dev)
 test_pkgs=(python3 python3-numpy python3-scipy python3-meshio python3-gmsh python3-vtk9 librsvg2-bin)
 bench_pkgs=(python3 python3-numpy python3-gmsh python3-matplotlib python3-pil)

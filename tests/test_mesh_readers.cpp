@@ -7,8 +7,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <bit>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "quadsplit/check.hpp"
@@ -71,6 +73,14 @@ void expect_same_mesh(const QuadMesh& read, const QuadMesh& original, bool tags,
   EXPECT_TRUE(check_mesh(read).ok());
 }
 
+/// `text` with the first `from` replaced by `to` (which must be there).
+std::string replaced(const std::string& text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at == std::string::npos) return text;
+  return text.substr(0, at) + to + text.substr(at + from.size());
+}
+
 TEST_F(mesh_readers, msh_variants_round_trip_with_tags_and_names) {
   const QuadMesh grid = samples::warped_grid_mesh(12, 7);
   for (const auto& [name, format, tag] : {std::tuple{"a.msh", MeshFormat::Msh41, "msh41"},
@@ -112,7 +122,9 @@ TEST_F(mesh_readers, two_quads_in_every_readable_format) {
   const QuadMesh two = samples::two_quad_mesh();
   for (const auto& [name, format] : {std::pair{"t.msh", MeshFormat::Msh41}, std::pair{"tb.msh", MeshFormat::Msh41Binary},
                                      std::pair{"t22.msh", MeshFormat::Msh22}, std::pair{"t.vtu", MeshFormat::Vtu},
-                                     std::pair{"t.inp", MeshFormat::Abaqus}}) {
+                                     std::pair{"t.inp", MeshFormat::Abaqus}, std::pair{"ti.vtu", MeshFormat::VtuInline},
+                                     std::pair{"t.vtk", MeshFormat::VtkLegacy},
+                                     std::pair{"tb.vtk", MeshFormat::VtkLegacyBinary}}) {
     SCOPED_TRACE(name);
     expect_same_mesh(read_mesh(written(two, name, format)), two, false, false);
   }
@@ -173,6 +185,13 @@ TEST_F(mesh_readers, vtu_ascii_and_appended_raw) {
   EXPECT_EQ(info.unused_nodes, 1u);  // the vertex cell's point
   EXPECT_EQ(info.other_cells, 0u);   // vertices are not counted
   EXPECT_TRUE(check_mesh(m).ok());
+  // Numbers that are no valid offsets, ids or types are errors or other cells, never conversions of NaN.
+  for (const auto& [from, to] : {std::pair{"\">4 5</", "\">nan 5</"}, std::pair{"\">4 5</", "\">1e300 5</"},
+                                 std::pair{"\">0 1 2 3 4</", "\">0 nan 2 3 4</"}}) {
+    EXPECT_THROW(read_mesh(file("bad.vtu", replaced(ascii, from, to))), InputError) << to;
+  }
+  read_mesh(file("type.vtu", replaced(ascii, "\">9 1</", "\">9 1e300</")), &info);
+  EXPECT_EQ(info.other_cells, 1u);
 
   // Appended raw data, UInt32 headers: points (4 x 3 Float64), connectivity, offsets (Int64), types.
   std::string data;
@@ -242,6 +261,84 @@ TEST_F(mesh_readers, clockwise_quads_are_read_as_they_are_and_fail_the_check) {
   EXPECT_NE(report.problems[0].find("clockwise"), std::string::npos) << report.problems[0];
 }
 
+TEST_F(mesh_readers, vtu_raw_appended_and_inline_read_the_same) {
+  const QuadMesh grid = samples::warped_grid_mesh(13, 6);
+  MeshReadInfo info;
+  expect_same_mesh(read_mesh(written(grid, "raw.vtu", MeshFormat::Vtu), &info), grid, false, false);
+  EXPECT_EQ(info.quad_ids.back(), 13 * 6 - 1);
+  expect_same_mesh(read_mesh(written(grid, "inline.vtu", MeshFormat::VtuInline)), grid, false, false);
+}
+
+TEST_F(mesh_readers, legacy_vtk_ascii_and_binary_round_trip) {
+  const QuadMesh grid = samples::warped_grid_mesh(11, 4);
+  MeshReadInfo info;
+  expect_same_mesh(read_mesh(written(grid, "a.vtk", MeshFormat::VtkLegacy), &info), grid, false, false);
+  EXPECT_EQ(info.format, "vtk");
+  EXPECT_EQ(info.quad_ids.size(), 44u);
+  expect_same_mesh(read_mesh(written(grid, "b.vtk", MeshFormat::VtkLegacyBinary), &info), grid, false, false);
+  EXPECT_EQ(info.format, "vtk-binary");
+  EXPECT_EQ(info.quad_ids.back(), 43);
+}
+
+TEST_F(mesh_readers, legacy_vtk_5_layout_lines_metadata_and_fields) {
+  // As meshio 5+ writes it (CELLS n+1 m with OFFSETS and CONNECTIVITY), with a
+  // dataset FIELD, a METADATA block as VTK 9 writes, and a line cell (ignored).
+  const std::string text =
+      "# vtk DataFile Version 5.1\nwritten by hand\nASCII\nDATASET UNSTRUCTURED_GRID\n"
+      "FIELD FieldData 1\nTIME 1 1 double\n0.5\n"
+      "POINTS 6 float\n0 0 0 1 0 0 2 0 0\n0 1 0 1 1 0 2 1 0\n"
+      "METADATA\nINFORMATION 0\n\n"
+      "CELLS 4 10\nOFFSETS vtktypeint64\n0\n4\n8\n10\nCONNECTIVITY vtktypeint64\n0 1 4 3\n1 2 5 4\n0 1\n"
+      "CELL_TYPES 3\n9\n9\n3\nCELL_DATA 3\nSCALARS a int 1\nLOOKUP_TABLE default\n1 2 3\n";
+  MeshReadInfo info;
+  const QuadMesh read = read_mesh(file("m51.vtk", text), &info);
+  EXPECT_EQ(read.quads, samples::two_quad_mesh().quads);
+  EXPECT_EQ(read.nodes, samples::two_quad_mesh().nodes);
+  EXPECT_EQ(info.other_cells, 0u);
+  EXPECT_EQ(info.quad_ids, (std::vector<long long>{0, 1}));
+  // A triangle makes it "other".
+  read_mesh(file("tri.vtk", replaced(text, "9\n9\n3\n", "9\n9\n5\n")), &info);
+  EXPECT_EQ(info.other_cells, 1u);
+}
+
+TEST_F(mesh_readers, legacy_vtk_errors_name_file_and_line) {
+  const auto expect_error = [&](const std::string& name, const std::string& text, const std::string& where,
+                                const std::string& part) {
+    const std::string path = file(name, text);
+    try {
+      read_mesh(path);
+      ADD_FAILURE() << name << ": no error";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(path + where), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+    }
+  };
+  const std::string good = [&] {
+    std::ostringstream out;
+    write_vtk_legacy(samples::two_quad_mesh(), out);
+    return out.str();
+  }();
+  expect_error("empty.vtk", "", ":1", "not a legacy VTK file");
+  expect_error("poly.vtk", "# vtk DataFile Version 4.2\nt\nASCII\nDATASET POLYDATA\n", ":4", "POLYDATA");
+  expect_error("fmt.vtk", "# vtk DataFile Version 4.2\nt\nTEXT\n", ":3", "ASCII or BINARY");
+  // Truncated inside the cell list: its size no longer fits the file.
+  expect_error("cut.vtk", good.substr(0, good.find("4 1 2 5")), ":12", "CELLS size 10 is more than the rest of the file");
+  // A cell type missing: the next keyword is read as one (line 17).
+  expect_error("types.vtk", replaced(good, "9\n9\nCELL_DATA", "9\nCELL_DATA"), ":17", "expected a cell type");
+  // A garbled coordinate on line 7.
+  expect_error("garbled.vtk", replaced(good, "1 0 0\n", "x 0 0\n"), ":7", "expected a point coordinate");
+  expect_error("huge.vtk", replaced(good, "POINTS 6", "POINTS 600000000"), ":5", "more than the rest of the file");
+  expect_error("id.vtk", replaced(good, "4 1 2 5 4", "4 1 2 9 4"), "", "refers to point 9");
+  std::ostringstream binary;
+  write_vtk_legacy_binary(samples::two_quad_mesh(), binary);
+  const std::string b = binary.str();
+  expect_error("cutb.vtk", b.substr(0, b.find("CELLS") + 20), ":7", "CELLS size 10 is more than the rest of the file");
+  expect_error("cutb2.vtk", b.substr(0, b.find("CELL_TYPES") + 20), "", "file ends inside a cell type");
+  expect_error("nocells.vtk", good.substr(0, good.find("CELLS")), "", "no CELLS");
+  expect_error("nan.vtk", replaced(good, "CELL_TYPES 2\n9\n", "CELL_TYPES 2\nnan\n"), ":16", "a cell type must be a whole number");
+  expect_error("big.vtk", replaced(good, "4 1 2 5 4", "4 1 2 1e300 4"), ":14", "a cell list entry must be a whole number");
+}
+
 TEST_F(mesh_readers, errors_name_the_file) {
   const auto expect_error = [&](const std::string& name, const std::string& text, const std::string& part) {
     const std::string path = file(name, text);
@@ -265,7 +362,25 @@ TEST_F(mesh_readers, errors_name_the_file) {
                "$Elements\n1\n1 3 0 1 2 3 4\n$EndElements\n",
                "not planar");
   expect_error("x.vtu", "<VTKFile type=\"PolyData\">", "UnstructuredGrid");
-  expect_error("z.vtu", "<VTKFile type=\"UnstructuredGrid\" compressor=\"vtkZLibDataCompressor\">", "compressed");
+  expect_error("z.vtu", "<VTKFile type=\"UnstructuredGrid\" compressor=\"vtkLZMADataCompressor\">",
+               "compressor 'vtkLZMADataCompressor' is not supported");
+  {
+    // zlib: a header of one 8-byte block stored in 4 bytes that are no zlib stream.
+    std::string garbled = "<VTKFile type=\"UnstructuredGrid\" compressor=\"vtkZLibDataCompressor\" "
+                          "header_type=\"UInt32\" byte_order=\"LittleEndian\"><UnstructuredGrid>"
+                          "<Piece NumberOfPoints=\"1\" NumberOfCells=\"0\"><Points><DataArray type=\"Float64\" "
+                          "NumberOfComponents=\"3\" format=\"appended\" offset=\"0\"/></Points><Cells></Cells>"
+                          "</Piece></UnstructuredGrid><AppendedData encoding=\"raw\">_";
+    for (std::uint32_t v : {1u, 24u, 24u, 4u}) garbled.append(reinterpret_cast<const char*>(&v), 4);
+    garbled += "abcd\n</AppendedData></VTKFile>\n";
+    if (std::endian::native == std::endian::little) expect_error("zg.vtu", garbled, "does not inflate");
+    std::string huge = garbled;
+    const std::uint32_t big = 4000000000u;
+    for (std::size_t item : {1, 2}) {  // block size and last block size
+      huge.replace(huge.find(">_") + 2 + 4 * item, 4, reinterpret_cast<const char*>(&big), 4);
+    }
+    if (std::endian::native == std::endian::little) expect_error("zh.vtu", huge, "compressed DataArray header claims");
+  }
   expect_error("e.inp", "nothing here\n", "no keyword");
   expect_error("n.inp", "*NODE\n1, 0, 0\n*ELEMENT, TYPE=CPS4\n1, 1, 2, 3, 4\n", "node 2");
   expect_error("m.obj", "", "unknown mesh extension");
