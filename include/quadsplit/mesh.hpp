@@ -27,8 +27,10 @@ struct MeshOptions {
   CostWeights weights;
   int smooth_sweeps = 10;     ///< Laplacian sweeps; 0 skips smoothing
   double relaxation = 1.0;    ///< SOR factor of each smoothing move (0, 2)
-  /// Worker threads, 0 = every core. The result never depends on it; the
-  /// splitting is sequential today, so this is accepted and validated only.
+  /// Worker threads for the splitting, 0 = every core, 1 = sequential. The
+  /// result is byte-identical for every value: once the large loops are
+  /// split, the small loops left are independent tasks whose nodes and quads
+  /// are appended in a fixed order.
   int threads = 0;
 };
 

@@ -36,10 +36,27 @@ std::vector<QuadSide> collect_sides(const QuadMesh& mesh, const std::vector<bool
 }  // namespace
 
 EdgeTable::EdgeTable(const QuadMesh& mesh, const std::vector<bool>& usable_quad) {
-  std::vector<QuadSide> sides = collect_sides(mesh, usable_quad);
-  std::sort(sides.begin(), sides.end(), [](const QuadSide& s, const QuadSide& t) {
-    return s.key != t.key ? s.key < t.key : s.quad < t.quad;
-  });
+  // Sorted by (key, quad) in linear time: a counting sort by the lower node
+  // (quads are visited in order, so each bucket is in quad order), then an
+  // insertion sort by the higher node inside each bucket (a node has a few
+  // edges, and the sort is stable).
+  const std::vector<QuadSide> unsorted = collect_sides(mesh, usable_quad);
+  std::vector<std::uint32_t> start(mesh.nodes.size() + 1, 0);
+  for (const QuadSide& side : unsorted) ++start[(side.key >> 32) + 1];
+  for (std::size_t v = 0; v < mesh.nodes.size(); ++v) start[v + 1] += start[v];
+  std::vector<QuadSide> sides(unsorted.size());
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (const QuadSide& side : unsorted) sides[fill[side.key >> 32]++] = side;
+  }
+  for (std::size_t v = 0; v < mesh.nodes.size(); ++v)
+    for (std::uint32_t i = start[v] + 1; i < start[v + 1]; ++i) {
+      const QuadSide moving = sides[i];
+      std::uint32_t j = i;
+      for (; j > start[v] && sides[j - 1].key > moving.key; --j) sides[j] = sides[j - 1];
+      sides[j] = moving;
+    }
+  edges_.reserve(sides.size() / 2 + 16);
   for (std::size_t i = 0; i < sides.size();) {
     EdgeRecord record;
     record.lo = static_cast<std::int32_t>(sides[i].key >> 32);

@@ -22,11 +22,12 @@ inline void two_product(double a, double b, double& p, double& e) {
 
 // Sign of the exact sum of the terms, by distillation: repeatedly replace
 // the terms by an equivalent set whose largest magnitudes no longer overlap.
-int exact_sign_of_sum(std::array<double, 12>& t) {
+template <std::size_t N>
+int exact_sign_of_sum(const std::array<double, N>& t) {
   // Grow an expansion (Shewchuk's Grow-Expansion) term by term; the expansion
   // stays nonoverlapping and sorted by increasing magnitude, so its sign is
   // the sign of its last nonzero component.
-  std::array<double, 12> e{};
+  std::array<double, N> e{};
   int len = 0;
   for (double x : t) {
     double q = x;
@@ -48,6 +49,23 @@ int exact_sign_of_sum(std::array<double, 12>& t) {
 }
 
 int orient2d_expanded(const Point& a, const Point& b, const Point& c);
+
+// Exact sign of p1 - p2 when the differences that formed the factors were
+// exact (true on grids and for nearby points): each product is its rounded
+// value plus an exact fma tail, so the sign of four terms decides. Products
+// of moderate size only (no underflow in the tails): the caller checks.
+int difference_of_products_sign(double x1, double y1, double x2, double y2) {
+  std::array<double, 4> t{};
+  two_product(x1, y1, t[0], t[1]);
+  two_product(-x2, y2, t[2], t[3]);
+  return exact_sign_of_sum(t);
+}
+
+bool exact_difference(double a, double b, double d) {
+  double s, e;
+  two_sum(a, -b, s, e);
+  return s == d && e == 0.0;
+}
 
 // Products of tiny coordinates underflow and of huge ones overflow: scale
 // all six by one power of two first (exact, and the sign is unchanged).
@@ -86,6 +104,16 @@ int orient2d(const Point& a, const Point& b, const Point& c) {
   const double detsum = std::fabs(detleft) + std::fabs(detright);
   if (det > kErrBound * detsum) return 1;
   if (-det > kErrBound * detsum) return -1;
+  // Nearly or exactly collinear (common: straight boundaries, grids). If
+  // the four differences were exact, det is a difference of two products.
+  const double acx = a.x - c.x, bcy = b.y - c.y, acy = a.y - c.y, bcx = b.x - c.x;
+  // A difference of doubles is zero only for equal doubles, so a zero
+  // factor in each product means det is exactly zero (points on one
+  // axis-parallel line).
+  if ((acx == 0.0 || bcy == 0.0) && (acy == 0.0 || bcx == 0.0)) return 0;
+  if (detsum > 1e-250 && detsum < 1e250 && exact_difference(a.x, c.x, acx) && exact_difference(b.y, c.y, bcy) &&
+      exact_difference(a.y, c.y, acy) && exact_difference(b.x, c.x, bcx))
+    return difference_of_products_sign(acx, bcy, acy, bcx);
   return orient2d_exact(a, b, c);
 }
 

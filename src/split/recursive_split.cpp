@@ -1,6 +1,13 @@
 #include "split/recursive_split.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <thread>
 
 #include "domain/planar_graph.hpp"
 #include "geometry/convex_quad.hpp"
@@ -14,6 +21,12 @@ namespace quadsplit::detail {
 namespace {
 
 constexpr int kMaxDepth = 4000;
+// Loops of at most max(kMinTaskNodes, total / kTaskFraction) nodes (total:
+// the input's walk nodes) are meshed as independent tasks; larger ones are
+// split first, in order. The rule depends on the input only, so the tasks,
+// and hence the mesh, are the same for every thread count.
+constexpr std::size_t kMinTaskNodes = 256;
+constexpr std::size_t kTaskFraction = 8;
 
 struct Pending {
   Walk walk;
@@ -58,17 +71,22 @@ void fallback(const Walk& walk, WorkMesh& work, SplitStats& stats) {
                        "near " + describe(work.pts[walk[0]]));
 }
 
-}  // namespace
 
-SplitStats split_all(std::vector<Walk> loops, WorkMesh& work, const MeshOptions& options, double diagonal) {
-  SplitStats stats;
-  std::vector<Pending> stack;
-  for (auto it = loops.rbegin(); it != loops.rend(); ++it) stack.push_back({std::move(*it), 0});
+// Splits loops from `stack` (last first) into `work` until only quads are
+// left, except that loops for which set_aside(walk) is true go to `tasks`
+// instead, in the order they are met.
+template <class SetAside>
+void split_loops(std::vector<Pending>& stack, WorkMesh& work, const MeshOptions& options, double diagonal,
+                 SplitStats& stats, SetAside set_aside, std::vector<Pending>* tasks) {
   while (!stack.empty()) {
     Pending item = std::move(stack.back());
     stack.pop_back();
     const Walk& walk = item.walk;
     const int n = static_cast<int>(walk.size());
+    if (tasks && set_aside(walk)) {
+      tasks->push_back(std::move(item));
+      continue;
+    }
     if (n == 4) {
       if (work.good_quad(walk[0], walk[1], walk[2], walk[3]))
         work.quads.push_back({walk[0], walk[1], walk[2], walk[3]});
@@ -87,16 +105,148 @@ SplitStats split_all(std::vector<Walk> loops, WorkMesh& work, const MeshOptions&
       continue;
     }
     ++stats.splits;
-    const int a = split->a, b = split->b;
-    const std::vector<NodeId> line = place_line_nodes(work, walk[a], walk[b], split->m);
-    Walk first(walk.begin() + a, walk.begin() + b + 1);
-    first.insert(first.end(), line.rbegin(), line.rend());
-    Walk second(walk.begin() + b, walk.end());
-    second.insert(second.end(), walk.begin(), walk.begin() + a + 1);
-    second.insert(second.end(), line.begin(), line.end());
+    auto [first, second] = split_walk(walk, *split, work);
     stack.push_back({std::move(second), item.depth + 1});
     stack.push_back({std::move(first), item.depth + 1});
   }
+}
+
+// What one task made: the nodes after the base's `base` nodes, its quads
+// (node ids >= base are its own), and the valence it gave base nodes.
+struct TaskResult {
+  WorkMesh local;
+  SplitStats stats;
+  std::exception_ptr error;
+};
+
+TaskResult run_task(Pending item, const WorkMesh& base, const MeshOptions& options, double diagonal) {
+  TaskResult r;
+  try {
+    r.local.pts = base.pts;
+    r.local.spacing = base.spacing;
+    r.local.fixed = base.fixed;
+    r.local.ideal_valence = base.ideal_valence;
+    r.local.valence = base.valence;
+    r.local.clearance = base.clearance;
+    r.local.size_sources = base.size_sources;
+    std::vector<Pending> stack;
+    stack.push_back(std::move(item));
+    split_loops(stack, r.local, options, diagonal, r.stats, [](const Walk&) { return false; }, nullptr);
+  } catch (...) {
+    r.error = std::current_exception();
+  }
+  return r;
+}
+
+// Appends a task's nodes and quads to `work` (whose first `base` nodes are
+// the task's base).
+void merge(TaskResult& r, const WorkMesh& base_mesh, WorkMesh& work, SplitStats& stats) {
+  if (r.error) std::rethrow_exception(r.error);
+  WorkMesh& l = r.local;
+  const std::size_t base = base_mesh.size();
+  const NodeId offset = static_cast<NodeId>(work.size()) - static_cast<NodeId>(base);
+  const NodeId nbase = static_cast<NodeId>(base);
+  for (std::size_t v = 0; v < base; ++v) work.valence[v] += l.valence[v] - base_mesh.valence[v];
+  work.pts.insert(work.pts.end(), l.pts.begin() + base, l.pts.end());
+  work.spacing.insert(work.spacing.end(), l.spacing.begin() + base, l.spacing.end());
+  work.fixed.insert(work.fixed.end(), l.fixed.begin() + base, l.fixed.end());
+  work.ideal_valence.insert(work.ideal_valence.end(), l.ideal_valence.begin() + base, l.ideal_valence.end());
+  work.valence.insert(work.valence.end(), l.valence.begin() + base, l.valence.end());
+  work.quads.reserve(work.quads.size() + l.quads.size());
+  for (Quad q : l.quads) {
+    for (NodeId& v : q)
+      if (v >= nbase) v += offset;
+    work.quads.push_back(q);
+  }
+  stats.splits += r.stats.splits;
+  stats.six_node += r.stats.six_node;
+  stats.fallbacks += r.stats.fallbacks;
+  r = TaskResult{};
+}
+
+int thread_count(int requested, std::size_t tasks) {
+  unsigned t = requested > 0 ? static_cast<unsigned>(requested) : std::max(1u, std::thread::hardware_concurrency());
+  return static_cast<int>(std::min<std::size_t>(t, std::max<std::size_t>(tasks, 1)));
+}
+
+}  // namespace
+
+std::pair<Walk, Walk> split_walk(const Walk& walk, const SplitChoice& split, WorkMesh& work) {
+  const int a = split.a, b = split.b;
+  const std::vector<NodeId> line = place_line_nodes(work, walk[a], walk[b], split.m);
+  Walk first;
+  first.reserve(static_cast<std::size_t>(b - a + 1) + line.size());
+  first.insert(first.end(), walk.begin() + a, walk.begin() + b + 1);
+  first.insert(first.end(), line.rbegin(), line.rend());
+  Walk second;
+  second.reserve(walk.size() - static_cast<std::size_t>(b - a) + 1 + line.size());
+  second.insert(second.end(), walk.begin() + b, walk.end());
+  second.insert(second.end(), walk.begin(), walk.begin() + a + 1);
+  second.insert(second.end(), line.begin(), line.end());
+  return {std::move(first), std::move(second)};
+}
+
+SplitStats split_all(std::vector<Walk> loops, WorkMesh& work, const MeshOptions& options, double diagonal) {
+  SplitStats stats;
+  std::size_t total = 0;
+  for (const Walk& w : loops) total += w.size();
+  const std::size_t task_nodes = std::max(kMinTaskNodes, total / kTaskFraction);
+  std::vector<Pending> stack, tasks;
+  for (auto it = loops.rbegin(); it != loops.rend(); ++it) stack.push_back({std::move(*it), 0});
+  split_loops(stack, work, options, diagonal, stats, [&](const Walk& w) { return w.size() <= task_nodes; }, &tasks);
+  if (tasks.empty()) return stats;
+
+  // Every task sees the same base (the nodes so far) and nothing of the
+  // others; their results are appended in task order.
+  const WorkMesh frozen = work;  // small: the input nodes and the first lines' nodes
+  const int threads = thread_count(options.threads, tasks.size());
+  if (threads <= 1) {
+    for (Pending& t : tasks) {
+      TaskResult r = run_task(std::move(t), frozen, options, diagonal);
+      merge(r, frozen, work, stats);
+    }
+    return stats;
+  }
+  // Workers take tasks in order; this thread merges each into `work` as
+  // soon as it and all before it are done (tasks read only `frozen`).
+  std::vector<std::optional<TaskResult>> results(tasks.size());
+  std::mutex mutex;
+  std::condition_variable ready;
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  auto worker = [&] {
+    for (;;) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= tasks.size() || stop.load()) return;
+      TaskResult r = run_task(std::move(tasks[i]), frozen, options, diagonal);
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        results[i] = std::move(r);
+      }
+      ready.notify_all();
+    }
+  };
+  std::vector<std::thread> pool;
+  pool.reserve(static_cast<std::size_t>(threads));
+  std::exception_ptr error;
+  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+  for (std::size_t i = 0; i < tasks.size() && !error; ++i) {
+    TaskResult r;
+    {
+      std::unique_lock<std::mutex> lock(mutex);
+      ready.wait(lock, [&] { return results[i].has_value(); });
+      r = std::move(*results[i]);
+      results[i].reset();
+    }
+    try {
+      merge(r, frozen, work, stats);
+    } catch (...) {
+      error = std::current_exception();
+      stop.store(true);
+    }
+  }
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
   return stats;
 }
 

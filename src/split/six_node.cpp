@@ -17,7 +17,24 @@ Point mix(std::initializer_list<std::pair<double, Point>> terms) {
   return r;
 }
 
-// Scores a candidate patch: empty if a quad is not strictly convex or is a sliver.
+// Scores a candidate patch: empty if a quad is not strictly convex or is a
+// sliver. The patch's vectors are built only for a valid candidate (this
+// runs for every 6-node loop and every 6-node half a split search tries).
+template <std::size_t E, std::size_t Q>
+std::optional<SixNodePatch> evaluate(const std::array<Point, 6>& p, const std::array<Point, E>& extra,
+                                     const std::array<std::array<int, 4>, Q>& quads, double clearance) {
+  auto at = [&](int i) -> const Point& { return i < 6 ? p[i] : extra[i - 6]; };
+  double worst = 2.0;
+  for (const auto& q : quads) {
+    if (!strictly_convex(at(q[0]), at(q[1]), at(q[2]), at(q[3])) ||
+        quad_clearance(at(q[0]), at(q[1]), at(q[2]), at(q[3])) <= clearance)
+      return std::nullopt;
+    worst = std::min(worst, scaled_jacobian({at(q[0]), at(q[1]), at(q[2]), at(q[3])}));
+  }
+  return SixNodePatch{std::vector<Point>(extra.begin(), extra.end()), Quads(quads.begin(), quads.end()), worst};
+}
+
+// The same for a patch of any size (the composed 4-1-1 patch).
 std::optional<SixNodePatch> evaluate(const std::array<Point, 6>& p, std::vector<Point> extra, Quads quads,
                                      double clearance) {
   auto at = [&](int i) -> const Point& { return i < 6 ? p[i] : extra[i - 6]; };
@@ -50,7 +67,7 @@ SixNodePatch unrotate(SixNodePatch patch, int r) {
 }
 
 std::optional<SixNodePatch> one_cut(const std::array<Point, 6>& p, double eps) {
-  return evaluate(p, {}, {{0, 1, 2, 3}, {3, 4, 5, 0}}, eps);
+  return evaluate(p, std::array<Point, 0>{}, std::array<std::array<int, 4>, 2>{{{0, 1, 2, 3}, {3, 4, 5, 0}}}, eps);
 }
 
 std::optional<SixNodePatch> centre_node(const std::array<Point, 6>& p, double eps) {
@@ -59,7 +76,8 @@ std::optional<SixNodePatch> centre_node(const std::array<Point, 6>& p, double ep
   Point mean{0, 0};
   for (const Point& q : p) mean = mix({{1.0, mean}, {1.0 / 6, q}});
   for (const Point& c : {spokes, mean, mix({{0.5, spokes}, {0.5, mean}})})
-    keep_best(best, evaluate(p, {c}, {{0, 1, 2, 6}, {2, 3, 4, 6}, {4, 5, 0, 6}}, eps));
+    keep_best(best, evaluate(p, std::array<Point, 1>{c},
+                             std::array<std::array<int, 4>, 3>{{{0, 1, 2, 6}, {2, 3, 4, 6}, {4, 5, 0, 6}}}, eps));
   return best;
 }
 
@@ -68,22 +86,28 @@ std::optional<SixNodePatch> centre_node(const std::array<Point, 6>& p, double ep
 std::optional<SixNodePatch> two_nodes(const std::array<Point, 6>& p, double eps) {
   const Point a = mix({{3.0 / 8, p[1]}, {3.0 / 8, p[5]}, {1.0 / 8, p[2]}, {1.0 / 8, p[4]}});
   const Point b = mix({{3.0 / 8, p[2]}, {3.0 / 8, p[4]}, {1.0 / 8, p[1]}, {1.0 / 8, p[5]}});
-  return evaluate(p, {a, b}, {{0, 1, 6, 5}, {1, 2, 7, 6}, {2, 3, 4, 7}, {6, 7, 4, 5}}, eps);
+  return evaluate(p, std::array<Point, 2>{a, b},
+                  std::array<std::array<int, 4>, 4>{{{0, 1, 6, 5}, {1, 2, 7, 6}, {2, 3, 4, 7}, {6, 7, 4, 5}}}, eps);
 }
 
 // A cut from node 5 to node 2 with two nodes on it, each half a 6-node loop
 // solved by the patterns above (the 4-1-1 case).
 std::optional<SixNodePatch> split_through(const std::array<Point, 6>& p, double eps);
 
-std::optional<SixNodePatch> best_simple(const std::array<Point, 6>& p, double eps) {
+// The best simple pattern; stops at the first better than `enough`.
+std::optional<SixNodePatch> best_simple(const std::array<Point, 6>& p, double eps, double enough = 2.0) {
   std::optional<SixNodePatch> best;
+  auto done = [&] { return best && best->min_quality > enough; };
   for (int r = 0; r < 6; ++r) {
     const auto q = rotated(p, r);
     if (r < 3)
       if (auto c = one_cut(q, eps)) keep_best(best, unrotate(*c, r));
+    if (done()) return best;
     if (r < 2)
       if (auto c = centre_node(q, eps)) keep_best(best, unrotate(*c, r));
+    if (done()) return best;
     if (auto c = two_nodes(q, eps)) keep_best(best, unrotate(*c, r));
+    if (done()) return best;
   }
   return best;
 }
@@ -127,6 +151,19 @@ std::optional<SixNodePatch> resolve_six_node_loop(const std::array<Point, 6>& p,
   for (int r = 0; r < 6; ++r)
     if (auto c = split_through(rotated(p, r), eps)) keep_best(best, unrotate(*c, r));
   return best;
+}
+
+bool six_node_loop_resolvable(const std::array<Point, 6>& p, double clearance, double min_quality) {
+  // best_simple stops early only above min_quality; otherwise it is the full
+  // simple search, and resolve_six_node_loop would go on to the split patterns.
+  std::optional<SixNodePatch> best = best_simple(p, clearance, min_quality);
+  if (best && best->min_quality > min_quality) return true;
+  if (best && best->min_quality > 0.3) return false;
+  for (int r = 0; r < 6; ++r) {
+    if (auto c = split_through(rotated(p, r), clearance)) keep_best(best, unrotate(*c, r));
+    if (best && best->min_quality > min_quality) return true;
+  }
+  return false;
 }
 
 }  // namespace quadsplit::detail

@@ -26,4 +26,8 @@ struct SixNodePatch {
 /// least `clearance` from their other edges.
 std::optional<SixNodePatch> resolve_six_node_loop(const std::array<Point, 6>& p, double clearance);
 
+/// Whether resolve_six_node_loop(p, clearance) would give a patch of quality
+/// above min_quality (which must be below 0.3); stops at the first such pattern.
+bool six_node_loop_resolvable(const std::array<Point, 6>& p, double clearance, double min_quality);
+
 }  // namespace quadsplit::detail

@@ -1,6 +1,7 @@
 #include "split/split_search.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <queue>
 
@@ -36,6 +37,16 @@ constexpr double kMinHalfQuality = 0.05;
 // (k = n / kFullSearch), so a split costs O(kFullSearch^2), not O(n^2).
 constexpr int kFullSearch = 1200;
 constexpr double kMinHalfAreaRelaxed = 1e-6;
+// The fast search: loops with more nodes than kFastMin are first searched
+// coarse-to-fine. Every kCoarse-th part of the loop is a coarse end (stride
+// s = n / kCoarse), the best kSeeds coarse pairs are refined by a local
+// descent with steps s/2, s/4, ..., 1, and the best of all pairs seen go to
+// the exact validity tests. Only if none is valid does the exhaustive search
+// run.
+constexpr int kFastMin = 40;
+constexpr int kCoarse = 20;
+constexpr std::size_t kSeeds = 8;
+constexpr int kClimbSteps = 6;
 
 
 
@@ -107,7 +118,14 @@ class SplitSearch {
   SplitSearch(const Walk& walk, const WorkMesh& work, const CostWeights& w, double diagonal)
       : walk_(walk), work_(work), w_(w), diagonal_(diagonal), g_(walk, work), n_(static_cast<int>(walk.size())) {}
 
-  std::optional<SplitChoice> run() {
+  std::optional<SplitChoice> run(SplitSearchMode mode) {
+    if (mode == SplitSearchMode::Exhaustive) stride_cap_ = 1 << 30;
+    if (mode == SplitSearchMode::Fast && n_ > kFastMin) {
+      std::vector<Scored> cands = fast_candidates(32);
+      for (const Scored& c : cands) {
+        if (auto m = validate(c.a, c.b)) return SplitChoice{c.a, c.b, *m, c.cost};
+      }
+    }
     // Passes: the best 32, then all candidates; then cuts of a single
     // corner (a 3-node half needs three nodes on a short line: a dense,
     // badly shaped 4-1-1 patch); then halves of poor quality; last, thin
@@ -118,7 +136,8 @@ class SplitSearch {
       min_angle_ = pass == 4 ? kMinCutAngleRelaxed : kMinCutAngle;
       min_half_area_ = pass == 4 ? kMinHalfAreaRelaxed : kMinHalfArea;
       const std::size_t keep = pass == 0 ? 32 : std::size_t{1} << 30;
-      std::vector<Scored> cands = best_candidates(keep);
+      const int stride = n_ > stride_cap_ ? (n_ + stride_cap_ - 1) / stride_cap_ : 1;
+      std::vector<Scored> cands = best_candidates(keep, stride);
       std::sort(cands.begin(), cands.end());
       for (const Scored& c : cands) {
         if (auto m = validate(c.a, c.b)) return SplitChoice{c.a, c.b, *m, c.cost};
@@ -164,10 +183,11 @@ class SplitSearch {
     return f;
   }
 
-  std::vector<Scored> best_candidates(std::size_t keep) const {
+  // The best `keep` pairs (all of them if keep > 2^20) with ends on every
+  // stride-th node (and every node close to the first end).
+  std::vector<Scored> best_candidates(std::size_t keep, int stride) const {
     std::priority_queue<Scored> heap;  // max-heap of the best `keep`
     std::vector<Scored> all;
-    const int stride = n_ > kFullSearch ? (n_ + kFullSearch - 1) / kFullSearch : 1;
     for (int a = 0; a < n_; a += stride) {
       for (int b = a + 2; b < n_; b += (b - a < 2 * stride ? 1 : stride)) {
         if (a == 0 && b == n_ - 1) continue;
@@ -190,6 +210,50 @@ class SplitSearch {
       heap.pop();
     }
     return all;
+  }
+
+  // Occurrences a, b (any integers, taken modulo n) as an ordered pair
+  // a < b that the cost accepts as a candidate, or false.
+  bool normalize(int& a, int& b) const {
+    a = ((a % n_) + n_) % n_;
+    b = ((b % n_) + n_) % n_;
+    if (a > b) std::swap(a, b);
+    return b - a >= 2 && !(a == 0 && b == n_ - 1);
+  }
+
+  // Coarse-to-fine candidates: the best kSeeds pairs on a coarse stride,
+  // each improved by moving its ends by +-h (h halving down to 1) while the
+  // cost drops; returns the best `keep` distinct pairs seen, by cost.
+  std::vector<Scored> fast_candidates(std::size_t keep) const {
+    const int s = (n_ + kCoarse - 1) / kCoarse;
+    std::vector<Scored> seen = best_candidates(kSeeds, s);
+    const std::size_t seeds = seen.size();
+    for (std::size_t k = 0; k < seeds; ++k) {
+      Scored best = seen[k];
+      for (int h = std::max(1, s / 2);; h = std::max(1, h / 2)) {
+        for (int step = 0; step < kClimbSteps; ++step) {
+          const Scored here = best;
+          for (int i = -1; i <= 1; ++i)
+            for (int j = -1; j <= 1; ++j) {
+              if (i == 0 && j == 0) continue;
+              int a = here.a + i * h, b = here.b + j * h;
+              if (!normalize(a, b)) continue;
+              const double c = cost(a, b, INFINITY);
+              if (!std::isfinite(c)) continue;
+              const Scored t{c, a, b};
+              seen.push_back(t);
+              if (t < best) best = t;
+            }
+          if (!(best < here)) break;
+        }
+        if (h == 1) break;
+      }
+    }
+    std::sort(seen.begin(), seen.end());
+    const auto same = [](const Scored& x, const Scored& y) { return x.a == y.a && x.b == y.b; };
+    seen.erase(std::unique(seen.begin(), seen.end(), same), seen.end());
+    if (seen.size() > keep) seen.resize(keep);
+    return seen;
   }
 
   bool crosses_nothing(int a, int b) {
@@ -246,20 +310,19 @@ class SplitSearch {
     const int k = (to - from + n_) % n_ + 1;
     const int size = k + m;
     if (size != 4 && size != 6) return true;
-    std::vector<Point> pts;
-    for (int i = 0; i < k; ++i) pts.push_back(g_.p[(from + i) % n_]);
+    std::array<Point, 6> pts;
+    for (int i = 0; i < k; ++i) pts[i] = g_.p[(from + i) % n_];
     const Point& s = g_.p[to];
     const Point& e = g_.p[from];
     for (int t = 1; t <= m; ++t) {
       const double u = static_cast<double>(t) / (m + 1);  // uniform: close enough to judge
-      pts.push_back({s.x + (e.x - s.x) * u, s.y + (e.y - s.y) * u});
+      pts[k + t - 1] = {s.x + (e.x - s.x) * u, s.y + (e.y - s.y) * u};
     }
     if (size == 4)
       return strictly_convex(pts[0], pts[1], pts[2], pts[3]) &&
              quad_clearance(pts[0], pts[1], pts[2], pts[3]) > work_.clearance &&
              scaled_jacobian({pts[0], pts[1], pts[2], pts[3]}) > min_half_quality_;
-    const auto patch = resolve_six_node_loop({pts[0], pts[1], pts[2], pts[3], pts[4], pts[5]}, work_.clearance);
-    return patch && patch->min_quality > min_half_quality_;
+    return six_node_loop_resolvable(pts, work_.clearance, min_half_quality_);
   }
 
   std::optional<int> validate(int a, int b) {
@@ -280,6 +343,7 @@ class SplitSearch {
   WalkGeometry g_;
   int n_;
   std::optional<SegmentGrid> grid_;
+  int stride_cap_ = kFullSearch;
   bool allow_corner_cuts_ = false;
   double min_angle_ = kMinCutAngle;
   double min_half_area_ = kMinHalfArea;
@@ -304,8 +368,8 @@ int nodes_on_split(const WorkMesh& work, NodeId na, NodeId nb, int a, int b, int
 }
 
 std::optional<SplitChoice> find_split(const Walk& walk, const WorkMesh& work, const CostWeights& weights,
-                                      double diagonal) {
-  return SplitSearch(walk, work, weights, diagonal).run();
+                                      double diagonal, SplitSearchMode mode) {
+  return SplitSearch(walk, work, weights, diagonal).run(mode);
 }
 
 }  // namespace quadsplit::detail
