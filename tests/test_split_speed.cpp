@@ -80,6 +80,8 @@ struct Gap {
   int equal = 0;
   double worst = 0.0;  // largest fast - exhaustive cost
   double sum = 0.0;
+  double cost_sum = 0.0;  // of the exhaustive choices
+  double worst_relative = 0.0;
 };
 
 // Follows the exhaustive choices down the recursion and, on every loop the
@@ -93,7 +95,7 @@ void compare(const Domain& domain, Gap& gap) {
   while (!stack.empty() && gap.searches < 4000) {
     const Walk walk = std::move(stack.back());
     stack.pop_back();
-    if (walk.size() <= 40) continue;
+    if (walk.size() <= 24) continue;
     const auto exhaustive = find_split(walk, work, w, prep.diagonal, SplitSearchMode::Exhaustive);
     const auto fast = find_split(walk, work, w, prep.diagonal, SplitSearchMode::Fast);
     ASSERT_EQ(exhaustive.has_value(), fast.has_value());
@@ -104,6 +106,8 @@ void compare(const Domain& domain, Gap& gap) {
     if (d <= 1e-12) ++gap.equal;
     gap.worst = std::max(gap.worst, d);
     gap.sum += d;
+    gap.cost_sum += exhaustive->cost;
+    gap.worst_relative = std::max(gap.worst_relative, d / std::max(exhaustive->cost, 1e-9));
     auto [first, second] = split_walk(walk, *exhaustive, work);
     stack.push_back(std::move(second));
     stack.push_back(std::move(first));
@@ -115,8 +119,10 @@ TEST(FastSplitSearch, ChoosesLinesAsCheapAsTheExhaustiveSearch) {
   for (const Domain& d : comparison_domains()) compare(d, gap);
   ASSERT_GT(gap.searches, 200);
   const double mean = gap.sum / gap.searches;
-  std::printf("fast vs exhaustive split search: %d loops, %d same cost, mean cost gap %.2e, worst %.3f\n",
-              gap.searches, gap.equal, mean, gap.worst);
+  std::printf(
+      "fast vs exhaustive split search: %d loops, %d same cost, mean cost %.3f, mean gap %.2e, worst gap %.3f "
+      "(%.0f%% of that loop's best)\n",
+      gap.searches, gap.equal, gap.cost_sum / gap.searches, mean, gap.worst, 100 * gap.worst_relative);
   EXPECT_GE(gap.equal, 0.9 * gap.searches);
   EXPECT_LT(mean, 2e-3);
   EXPECT_LT(gap.worst, 0.1);

@@ -18,19 +18,18 @@ std::uint64_t edge_key(std::int32_t a, std::int32_t b) {
   return (std::uint64_t{lo} << 32) | hi;
 }
 
-std::vector<QuadSide> collect_sides(const QuadMesh& mesh, const std::vector<bool>& usable_quad) {
-  std::vector<QuadSide> sides;
-  sides.reserve(4 * mesh.quads.size());
+// Calls f(side) for every side of every usable quad, in quad order.
+template <class F>
+void for_each_side(const QuadMesh& mesh, const std::vector<bool>& usable_quad, F&& f) {
   for (std::size_t q = 0; q < mesh.quads.size(); ++q) {
     if (!usable_quad[q]) continue;
     const auto& quad = mesh.quads[q];
     for (std::size_t k = 0; k < 4; ++k) {
       const std::int32_t a = quad[k];
       const std::int32_t b = quad[(k + 1) % 4];
-      sides.push_back(QuadSide{edge_key(a, b), static_cast<std::int32_t>(q), a < b});
+      f(QuadSide{edge_key(a, b), static_cast<std::int32_t>(q), a < b});
     }
   }
-  return sides;
 }
 
 }  // namespace
@@ -40,14 +39,13 @@ EdgeTable::EdgeTable(const QuadMesh& mesh, const std::vector<bool>& usable_quad)
   // (quads are visited in order, so each bucket is in quad order), then an
   // insertion sort by the higher node inside each bucket (a node has a few
   // edges, and the sort is stable).
-  const std::vector<QuadSide> unsorted = collect_sides(mesh, usable_quad);
   std::vector<std::uint32_t> start(mesh.nodes.size() + 1, 0);
-  for (const QuadSide& side : unsorted) ++start[(side.key >> 32) + 1];
+  for_each_side(mesh, usable_quad, [&](const QuadSide& side) { ++start[(side.key >> 32) + 1]; });
   for (std::size_t v = 0; v < mesh.nodes.size(); ++v) start[v + 1] += start[v];
-  std::vector<QuadSide> sides(unsorted.size());
+  std::vector<QuadSide> sides(start.back());
   {
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (const QuadSide& side : unsorted) sides[fill[side.key >> 32]++] = side;
+    for_each_side(mesh, usable_quad, [&](const QuadSide& side) { sides[fill[side.key >> 32]++] = side; });
   }
   for (std::size_t v = 0; v < mesh.nodes.size(); ++v)
     for (std::uint32_t i = start[v] + 1; i < start[v + 1]; ++i) {
@@ -56,7 +54,9 @@ EdgeTable::EdgeTable(const QuadMesh& mesh, const std::vector<bool>& usable_quad)
       for (; j > start[v] && sides[j - 1].key > moving.key; --j) sides[j] = sides[j - 1];
       sides[j] = moving;
     }
-  edges_.reserve(sides.size() / 2 + 16);
+  std::size_t distinct = 0;
+  for (std::size_t i = 0; i < sides.size(); ++i) distinct += i == 0 || sides[i].key != sides[i - 1].key;
+  edges_.reserve(distinct);
   for (std::size_t i = 0; i < sides.size();) {
     EdgeRecord record;
     record.lo = static_cast<std::int32_t>(sides[i].key >> 32);

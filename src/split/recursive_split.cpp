@@ -152,7 +152,6 @@ void merge(TaskResult& r, const WorkMesh& base_mesh, WorkMesh& work, SplitStats&
   work.fixed.insert(work.fixed.end(), l.fixed.begin() + base, l.fixed.end());
   work.ideal_valence.insert(work.ideal_valence.end(), l.ideal_valence.begin() + base, l.ideal_valence.end());
   work.valence.insert(work.valence.end(), l.valence.begin() + base, l.valence.end());
-  work.quads.reserve(work.quads.size() + l.quads.size());
   for (Quad q : l.quads) {
     for (NodeId& v : q)
       if (v >= nbase) v += offset;

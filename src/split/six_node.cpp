@@ -8,6 +8,8 @@ namespace {
 
 using Quads = std::vector<std::array<int, 4>>;
 
+constexpr double kNearlyPerfect = 0.999;
+
 Point mix(std::initializer_list<std::pair<double, Point>> terms) {
   Point r{0, 0};
   for (const auto& [w, p] : terms) {
@@ -146,7 +148,8 @@ std::optional<SixNodePatch> split_through(const std::array<Point, 6>& p, double 
 
 std::optional<SixNodePatch> resolve_six_node_loop(const std::array<Point, 6>& p, double clearance) {
   const double eps = clearance;
-  std::optional<SixNodePatch> best = best_simple(p, eps);
+  // A patch of scaled Jacobian above kNearlyPerfect is taken at once.
+  std::optional<SixNodePatch> best = best_simple(p, eps, kNearlyPerfect);
   if (best && best->min_quality > 0.3) return best;
   for (int r = 0; r < 6; ++r)
     if (auto c = split_through(rotated(p, r), eps)) keep_best(best, unrotate(*c, r));

@@ -43,8 +43,8 @@ constexpr double kMinHalfAreaRelaxed = 1e-6;
 // descent with steps s/2, s/4, ..., 1, and the best of all pairs seen go to
 // the exact validity tests. Only if none is valid does the exhaustive search
 // run.
-constexpr int kFastMin = 40;
-constexpr int kCoarse = 20;
+constexpr int kFastMin = 24;
+constexpr int kCoarse = 16;
 constexpr std::size_t kSeeds = 8;
 constexpr int kClimbSteps = 6;
 
@@ -135,7 +135,9 @@ class SplitSearch {
       min_half_quality_ = pass >= 3 ? 0.0 : kMinHalfQuality;
       min_angle_ = pass == 4 ? kMinCutAngleRelaxed : kMinCutAngle;
       min_half_area_ = pass == 4 ? kMinHalfAreaRelaxed : kMinHalfArea;
-      const std::size_t keep = pass == 0 ? 32 : std::size_t{1} << 30;
+      // Pass 1 repeats pass 0 without the limit, so the limit only trades
+      // the bound's pruning against re-running: the line chosen is the same.
+      const std::size_t keep = pass == 0 ? 8 : std::size_t{1} << 30;
       const int stride = n_ > stride_cap_ ? (n_ + stride_cap_ - 1) / stride_cap_ : 1;
       std::vector<Scored> cands = best_candidates(keep, stride);
       std::sort(cands.begin(), cands.end());
@@ -227,16 +229,17 @@ class SplitSearch {
   std::vector<Scored> fast_candidates(std::size_t keep) const {
     const int s = (n_ + kCoarse - 1) / kCoarse;
     std::vector<Scored> seen = best_candidates(kSeeds, s);
+    seen.reserve(seen.size() + 256);
     const std::size_t seeds = seen.size();
     for (std::size_t k = 0; k < seeds; ++k) {
       Scored best = seen[k];
       for (int h = std::max(1, s / 2);; h = std::max(1, h / 2)) {
         for (int step = 0; step < kClimbSteps; ++step) {
           const Scored here = best;
-          for (int i = -1; i <= 1; ++i)
-            for (int j = -1; j <= 1; ++j) {
-              if (i == 0 && j == 0) continue;
-              int a = here.a + i * h, b = here.b + j * h;
+          // Move one end, or both.
+          static constexpr int kMoves[8][2] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}, {1, 1}, {-1, -1}, {1, -1}, {-1, 1}};
+          for (const auto& mv : kMoves) {
+              int a = here.a + mv[0] * h, b = here.b + mv[1] * h;
               if (!normalize(a, b)) continue;
               const double c = cost(a, b, INFINITY);
               if (!std::isfinite(c)) continue;
