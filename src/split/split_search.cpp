@@ -228,35 +228,41 @@ class SplitSearch {
   // cost drops; returns the best `keep` distinct pairs seen, by cost.
   std::vector<Scored> fast_candidates(std::size_t keep) const {
     const int s = (n_ + kCoarse - 1) / kCoarse;
-    std::vector<Scored> seen = best_candidates(kSeeds, s);
-    seen.reserve(seen.size() + 256);
-    const std::size_t seeds = seen.size();
-    for (std::size_t k = 0; k < seeds; ++k) {
-      Scored best = seen[k];
+    const std::vector<Scored> seeds = best_candidates(kSeeds, s);
+    // The best `keep` distinct pairs seen, sorted (equal pairs have equal
+    // scores, so a duplicate is found next to where it would go).
+    std::vector<Scored> top;
+    top.reserve(keep + 1);
+    auto see = [&](const Scored& t) {
+      if (top.size() == keep && !(t < top.back())) return;
+      const auto at = std::lower_bound(top.begin(), top.end(), t);
+      if (at != top.end() && at->a == t.a && at->b == t.b) return;
+      top.insert(at, t);
+      if (top.size() > keep) top.pop_back();
+    };
+    for (const Scored& seed : seeds) {
+      see(seed);
+      Scored best = seed;
       for (int h = std::max(1, s / 2);; h = std::max(1, h / 2)) {
         for (int step = 0; step < kClimbSteps; ++step) {
           const Scored here = best;
           // Move one end, or both.
           static constexpr int kMoves[8][2] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}, {1, 1}, {-1, -1}, {1, -1}, {-1, 1}};
           for (const auto& mv : kMoves) {
-              int a = here.a + mv[0] * h, b = here.b + mv[1] * h;
-              if (!normalize(a, b)) continue;
-              const double c = cost(a, b, INFINITY);
-              if (!std::isfinite(c)) continue;
-              const Scored t{c, a, b};
-              seen.push_back(t);
-              if (t < best) best = t;
-            }
+            int a = here.a + mv[0] * h, b = here.b + mv[1] * h;
+            if (!normalize(a, b)) continue;
+            const double c = cost(a, b, INFINITY);
+            if (!std::isfinite(c)) continue;
+            const Scored t{c, a, b};
+            see(t);
+            if (t < best) best = t;
+          }
           if (!(best < here)) break;
         }
         if (h == 1) break;
       }
     }
-    std::sort(seen.begin(), seen.end());
-    const auto same = [](const Scored& x, const Scored& y) { return x.a == y.a && x.b == y.b; };
-    seen.erase(std::unique(seen.begin(), seen.end(), same), seen.end());
-    if (seen.size() > keep) seen.resize(keep);
-    return seen;
+    return top;
   }
 
   bool crosses_nothing(int a, int b) {
