@@ -101,6 +101,20 @@ TEST(Orient2d, OneUlpOffTheLine) {
   EXPECT_EQ(orient2d({std::nextafter(big, 2e15), big}, q, r), -1);
 }
 
+TEST(Orient2d, AxisParallelLinesAndOneUlpOff) {
+  // Decimal coordinates (not exact binary fractions): on a horizontal or
+  // vertical line the determinant is exactly zero, one ulp off it is not.
+  for (int k = 1; k < 50; ++k) {
+    const double y = 0.1 * k, x0 = 0.003 * k, x1 = 0.7 + 0.01 * k, xm = 0.3 + 0.005 * k;
+    EXPECT_EQ(orient2d({x0, y}, {x1, y}, {xm, y}), 0) << k;
+    EXPECT_EQ(orient2d({x0, y}, {x1, y}, {xm, std::nextafter(y, 2.0)}), 1) << k;
+    EXPECT_EQ(orient2d({x0, y}, {x1, y}, {xm, std::nextafter(y, -2.0)}), -1) << k;
+    EXPECT_EQ(orient2d({y, x0}, {y, x1}, {y, xm}), 0) << k;
+    EXPECT_EQ(orient2d({y, x0}, {y, x1}, {std::nextafter(y, -2.0), xm}), 1) << k;
+    EXPECT_EQ(orient2d({y, x0}, {y, x1}, {std::nextafter(y, 2.0), xm}), -1) << k;
+  }
+}
+
 TEST(Orient2d, RandomIntegerCoordinatesMatchExact) {
   std::mt19937_64 rng(12345);
   const std::int64_t lim = std::int64_t{1} << 26;
