@@ -107,11 +107,11 @@ TEST(Orient2d, AxisParallelLinesAndOneUlpOff) {
   for (int k = 1; k < 50; ++k) {
     const double y = 0.1 * k, x0 = 0.003 * k, x1 = 0.7 + 0.01 * k, xm = 0.3 + 0.005 * k;
     EXPECT_EQ(orient2d({x0, y}, {x1, y}, {xm, y}), 0) << k;
-    EXPECT_EQ(orient2d({x0, y}, {x1, y}, {xm, std::nextafter(y, 2.0)}), 1) << k;
-    EXPECT_EQ(orient2d({x0, y}, {x1, y}, {xm, std::nextafter(y, -2.0)}), -1) << k;
+    EXPECT_EQ(orient2d({x0, y}, {x1, y}, {xm, std::nextafter(y, INFINITY)}), 1) << k;
+    EXPECT_EQ(orient2d({x0, y}, {x1, y}, {xm, std::nextafter(y, -INFINITY)}), -1) << k;
     EXPECT_EQ(orient2d({y, x0}, {y, x1}, {y, xm}), 0) << k;
-    EXPECT_EQ(orient2d({y, x0}, {y, x1}, {std::nextafter(y, -2.0), xm}), 1) << k;
-    EXPECT_EQ(orient2d({y, x0}, {y, x1}, {std::nextafter(y, 2.0), xm}), -1) << k;
+    EXPECT_EQ(orient2d({y, x0}, {y, x1}, {std::nextafter(y, -INFINITY), xm}), 1) << k;
+    EXPECT_EQ(orient2d({y, x0}, {y, x1}, {std::nextafter(y, INFINITY), xm}), -1) << k;
   }
 }
 
