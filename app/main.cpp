@@ -1,5 +1,6 @@
 // quadsplit command-line tool:
-//   quadsplit mesh INPUT.poly|INPUT.json -o OUT [--size H] [--smooth N] [--threads N] [--report REPORT.json]
+//   quadsplit mesh INPUT.poly|INPUT.json -o OUT [--size H] [--smooth N] [--smoother laplace|angle|optimize]
+//                 [--no-cleanup] [--threads N] [--report REPORT.json]
 // Exit codes: 0 success; 2 bad input or options; 1 meshing, output or other failure.
 #include <CLI/CLI.hpp>
 
@@ -11,6 +12,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
@@ -40,6 +42,9 @@ struct MeshCommand {
   std::string report;  ///< empty: no report
   std::string format;          ///< --format; empty: from the extension
   std::string abaqus_element;  ///< --abaqus-element; empty: CPS4
+  // Quality stages (issue 5): --smoother laplace|angle|optimize, --no-cleanup.
+  quadsplit::Smoother smoother = quadsplit::MeshOptions{}.smoother;
+  bool no_cleanup = false;
 };
 
 /// The output format: --format if given, else the extension's.
@@ -118,6 +123,14 @@ nlohmann::ordered_json make_report(const quadsplit::QuadMesh& mesh, const quadsp
   };
   report["histograms"] = {{"scaled_jacobian", histogram(quadsplit::scaled_jacobian_histogram(mesh))},
                           {"angle_deg", histogram(quadsplit::angle_histogram(mesh))}};
+  nlohmann::ordered_json stages = nlohmann::ordered_json::array();
+  for (const quadsplit::StageReport& st : mesh.stages)
+    stages.push_back({{"name", st.name},
+                      {"moves", st.moves},
+                      {"min_scaled_jacobian_before", st.min_sj_before},
+                      {"min_scaled_jacobian_after", st.min_sj_after},
+                      {"seconds", st.seconds}});
+  report["stages"] = stages;
   return report;
 }
 
@@ -133,6 +146,8 @@ void run_mesh(const MeshCommand& cmd) {
   quadsplit::MeshOptions options;
   options.smooth_sweeps = cmd.smooth;
   options.threads = cmd.threads;
+  options.smoother = cmd.smoother;
+  options.cleanup = !cmd.no_cleanup;
   const quadsplit::QuadMesh mesh = quadsplit::mesh(domain, options);
   timings.mesh = mesh.times.mesh;
   timings.smooth = mesh.times.smooth;
@@ -176,6 +191,14 @@ int main(int argc, char** argv) {
   mesh->add_option("--smooth", cmd.smooth, "smoothing sweeps, 0 for none")->capture_default_str();
   mesh->add_option("--threads", cmd.threads, "worker threads, 0 for every core")->capture_default_str();
   mesh->add_option("--report", cmd.report, "write a JSON report of sizes, times and quality");
+  const std::map<std::string, quadsplit::Smoother> smoothers{{"laplace", quadsplit::Smoother::laplace},
+                                                             {"angle", quadsplit::Smoother::angle},
+                                                             {"optimize", quadsplit::Smoother::optimize}};
+  mesh->add_option("--smoother", cmd.smoother,
+                   "laplace (SOR Laplacian, default), angle (angle-based) or optimize (worst-quality optimisation "
+                   "of every node); laplace and angle are followed by optimisation of the worst quads")
+      ->transform(CLI::CheckedTransformer(smoothers, CLI::ignore_case));
+  mesh->add_flag("--no-cleanup", cmd.no_cleanup, "skip the topological clean-up (edge swaps, diagonal collapses)");
 
   quadsplit::cli::CheckCommand check_cmd;
   CLI::App* check = quadsplit::cli::add_check_command(app, check_cmd);

@@ -5,12 +5,12 @@
 #include <chrono>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "domain/prepare_domain.hpp"
 #include "quadsplit/check.hpp"
 #include "quadsplit/errors.hpp"
-#include "smooth/laplacian_smoothing.hpp"
-#include "smooth/quality_optimization.hpp"
+#include "smooth/quality_stages.hpp"
 #include "split/recursive_split.hpp"
 
 namespace quadsplit {
@@ -24,9 +24,13 @@ void check_options(const MeshOptions& o) {
   if (!(o.relaxation > 0.0 && o.relaxation < 2.0))
     throw InputError("relaxation must be in (0, 2)", "options.relaxation");
   if (o.threads < 0) throw InputError("threads must be >= 0 (0 = every core)", "options.threads");
+  if (o.smoother != Smoother::laplace && o.smoother != Smoother::angle && o.smoother != Smoother::optimize)
+    throw InputError("unknown smoother", "options.smoother");
   const CostWeights& w = o.weights;
   for (double c : {w.angle, w.structure, w.node_error, w.length, w.area})
     if (!(c >= 0.0) || !std::isfinite(c)) throw InputError("cost weights must be finite and >= 0", "options.weights");
+  if (!(w.ramp_start >= 0.0 && w.ramp_start < w.ramp_end && w.ramp_end <= 360.0))
+    throw InputError("angle ramp must satisfy 0 <= ramp_start < ramp_end <= 360 degrees", "options.weights");
 }
 
 // The public result, with nodes no quad uses dropped.
@@ -67,9 +71,9 @@ QuadMesh mesh_scaled(const Domain& domain, const MeshOptions& options) {
   detail::split_all(prep.loops, work, options, prep.diagonal);
   const double mesh_s = seconds_since(t0);
   const auto t1 = Clock::now();
-  detail::smooth_laplacian(work, options.smooth_sweeps, options.relaxation);
-  if (options.smooth_sweeps > 0) detail::optimize_worst_quality(work, 3);
+  std::vector<StageReport> stages = detail::improve_quality(work, options);
   QuadMesh out = to_quad_mesh(work, prep, domain);
+  out.stages = std::move(stages);
   out.times.mesh = mesh_s;
   out.times.smooth = seconds_since(t1);
   const CheckReport report = check_mesh(out, domain);

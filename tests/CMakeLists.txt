@@ -36,3 +36,5 @@ target_compile_definitions(test_json_domain PRIVATE QUADSPLIT_CLI="$<TARGET_FILE
 add_dependencies(test_json_domain quadsplit_cli)
 target_link_libraries(test_json_domain PRIVATE nlohmann_json::nlohmann_json)
 quadsplit_test(test_readme_example test_readme_example.cpp)
+quadsplit_test(test_quality_stages test_quality_stages.cpp)
+target_compile_definitions(test_quality_stages PRIVATE QUADSPLIT_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")

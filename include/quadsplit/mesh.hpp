@@ -3,6 +3,7 @@
 /// The mesher's entry point: quadsplit::mesh(domain, options) -> QuadMesh.
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -20,6 +21,18 @@ struct CostWeights {
   double node_error = 0.0;   ///< c3, node-count error of the new line (eta)
   double length = 0.17;      ///< c4, split length over the domain's bounding-box diagonal
   double area = 0.14;        ///< c5, area balance of the two halves (alpha)
+  /// The angle ramp of phi: an end whose interior angle is below ramp_start
+  /// (degrees) is too sharp to cut (phi = 1), above ramp_end it is fully
+  /// open (phi = psi), linear in between (docs/quality.md tunes these).
+  double ramp_start = 90.0;
+  double ramp_end = 120.0;
+};
+
+/// Node smoothing after splitting (and clean-up); docs/quality.md compares them.
+enum class Smoother {
+  laplace,   ///< the paper's SOR Laplacian: each node towards the mean of its edge neighbours
+  angle,     ///< angle-based (Zhou & Shimada 2000): towards the bisectors of the neighbours' angles
+  optimize,  ///< local optimisation only: every node to where its quads' worst scaled Jacobian is highest
 };
 
 /// Options of quadsplit::mesh.
@@ -30,6 +43,14 @@ struct MeshOptions {
   /// Worker threads, 0 = every core. The result never depends on it; the
   /// splitting is sequential today, so this is accepted and validated only.
   int threads = 0;
+  /// Which smoother runs smooth_sweeps sweeps (laplace and angle are followed
+  /// by the local optimisation of the worst quads). Every stage is guarded:
+  /// it never lowers the mesh's minimum scaled Jacobian.
+  Smoother smoother = Smoother::laplace;
+  /// Topological clean-up after splitting (edge swaps, diagonal collapses of
+  /// quads between two valence-3 nodes) where it lowers irregularity or raises
+  /// the worst quality; never touches input nodes or edges.
+  bool cleanup = true;
 };
 
 /// A mesh edge with the tag of the input edge it came from.
@@ -45,6 +66,15 @@ struct StageTimes {
   double smooth = 0.0;  ///< smoothing and clean-up
 };
 
+/// What one quality stage did (the report's "stages").
+struct StageReport {
+  std::string name;            ///< "cleanup", "smooth:laplace", "smooth:angle", "optimize"
+  std::size_t moves = 0;       ///< accepted node moves or topological changes
+  double min_sj_before = 0.0;  ///< minimum scaled Jacobian of the mesh the stage was given
+  double min_sj_after = 0.0;   ///< ... and of the mesh it returned (never lower)
+  double seconds = 0.0;
+};
+
 /// The result: flat arrays.
 struct QuadMesh {
   std::vector<Point> nodes;                       ///< node coordinates
@@ -53,6 +83,7 @@ struct QuadMesh {
   std::vector<TaggedEdge> leader_edges;           ///< one per input leader edge
   std::map<int, std::string> tag_names;           ///< copied from the domain
   StageTimes times;
+  std::vector<StageReport> stages;  ///< the quality stages in the order they ran
 };
 
 /// Mesh a domain into convex quadrilaterals that keep every input node and edge.

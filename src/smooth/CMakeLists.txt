@@ -1,1 +1,2 @@
-target_sources(quadsplit PRIVATE quad_adjacency.cpp laplacian_smoothing.cpp quality_optimization.cpp)
+target_sources(quadsplit PRIVATE node_rings.cpp smoothing_sweeps.cpp laplacian_smoothing.cpp quality_optimization.cpp
+                                 quality_stages.cpp)

@@ -2,81 +2,93 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
-#include "geometry/convex_quad.hpp"
-#include "quadsplit/quality.hpp"
-#include "smooth/quad_adjacency.hpp"
+#include "smooth/ring_quality.hpp"
 
 namespace quadsplit::detail {
 namespace {
 
-// Worst scaled Jacobian of the quads around v, or -1 if one of them is not
-// strictly convex or closer to a sliver than the clearance.
-double local_quality(const WorkMesh& work, const QuadAdjacency& adj, NodeId v) {
-  double worst = 2.0;
-  for (std::int32_t k = adj.quad_start[v]; k < adj.quad_start[v + 1]; ++k) {
-    const Quad& q = work.quads[adj.quads[k]];
-    const Point &a = work.pts[q[0]], &b = work.pts[q[1]], &c = work.pts[q[2]], &d = work.pts[q[3]];
-    if (!strictly_convex(a, b, c, d) || quad_clearance(a, b, c, d) <= work.clearance) return -1.0;
-    worst = std::min(worst, scaled_jacobian({a, b, c, d}));
-  }
-  return worst;
-}
-
-double shortest_edge(const WorkMesh& work, const QuadAdjacency& adj, NodeId v) {
+double shortest_edge(const WorkMesh& work, const NodeRings& rings, NodeId v) {
   double m = INFINITY;
   const Point& p = work.pts[v];
-  for (std::int32_t k = adj.nbr_start[v]; k < adj.nbr_start[v + 1]; ++k) {
-    const Point& q = work.pts[adj.nbrs[k]];
-    m = std::min(m, std::sqrt((q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y)));
+  for (std::int32_t k = rings.begin(v); k < rings.end(v); ++k) {
+    const Point& q = work.pts[rings.slots[k].nbr];
+    m = std::min(m, (q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y));
   }
-  return m;
+  return std::sqrt(m);
 }
+
+constexpr double kDirs[8][2] = {{1, 0},  {0.7071067811865476, 0.7071067811865476},   {0, 1},
+                                {-0.7071067811865476, 0.7071067811865476},           {-1, 0},
+                                {-0.7071067811865476, -0.7071067811865476},          {0, -1},
+                                {0.7071067811865476, -0.7071067811865476}};
 
 }  // namespace
 
-OptimizeStats optimize_worst_quality(WorkMesh& work, int sweeps, double target) {
+OptimizeStats optimize_worst_quality(WorkMesh& work, const NodeRings& rings, int sweeps, double target,
+                                     std::vector<double>* cache) {
   OptimizeStats stats;
   if (sweeps <= 0 || work.quads.empty()) return stats;
-  const QuadAdjacency adj(work);
-  constexpr double kDirs[8][2] = {{1, 0}, {0.7071067811865476, 0.7071067811865476}, {0, 1},
-                                  {-0.7071067811865476, 0.7071067811865476}, {-1, 0},
-                                  {-0.7071067811865476, -0.7071067811865476}, {0, -1},
-                                  {0.7071067811865476, -0.7071067811865476}};
+  std::vector<double> own;
+  std::vector<double>& sj = cache ? *cache : own;
+  if (sj.size() != work.quads.size()) sj = quad_qualities(work);
+  std::vector<double> trial(static_cast<std::size_t>(rings.max_ring)), best_trial(trial.size());
+  std::vector<std::uint8_t> mark(work.size(), 0);
+  std::vector<NodeId> candidates;
   for (int s = 0; s < sweeps; ++s) {
+    candidates.clear();
+    for (std::size_t k = 0; k < work.quads.size(); ++k) {
+      if (!(sj[k] < target)) continue;
+      for (NodeId v : work.quads[k])
+        if (rings.movable[v] && !mark[v]) {
+          mark[v] = 1;
+          candidates.push_back(v);
+        }
+    }
+    std::sort(candidates.begin(), candidates.end());  // node order: the result does not depend on quad order
     std::size_t moved = 0;
-    for (std::size_t i = 0; i < work.size(); ++i) {
-      const auto v = static_cast<NodeId>(i);
-      if (work.fixed[v] || adj.quad_start[v] == adj.quad_start[v + 1]) continue;
-      double best = local_quality(work, adj, v);
+    for (NodeId v : candidates) {
+      mark[v] = 0;
+      double best = cached_ring_quality(rings, sj, v);
       if (best < 0.0 || best >= target) continue;
       const Point start = work.pts[v];
       Point best_pos = start;
-      const double h = shortest_edge(work, adj, v);
+      const double h = shortest_edge(work, rings, v);
       for (double step = 0.25 * h; step > 0.01 * h; step *= 0.5) {
         bool improved = true;
         for (int walk = 0; improved && walk < 4; ++walk) {
           improved = false;
           const Point centre = best_pos;
           for (const auto& d : kDirs) {
-            work.pts[v] = {centre.x + step * d[0], centre.y + step * d[1]};
-            const double q = local_quality(work, adj, v);
+            const Point p{centre.x + step * d[0], centre.y + step * d[1]};
+            const double q = ring_quality(work, rings, v, p, trial.data());
             if (q > best + 1e-9) {
               best = q;
-              best_pos = work.pts[v];
+              best_pos = p;
+              best_trial.swap(trial);
               improved = true;
             }
           }
         }
       }
-      work.pts[v] = best_pos;
-      if (!(best_pos == start)) ++moved;
+      if (!(best_pos == start)) {
+        work.pts[v] = best_pos;
+        for (std::int32_t k = rings.begin(v); k < rings.end(v); ++k) sj[rings.slots[k].quad] = best_trial[k - rings.begin(v)];
+        ++moved;
+      }
     }
     stats.moves += moved;
     ++stats.sweeps;
     if (moved == 0) break;
   }
   return stats;
+}
+
+OptimizeStats optimize_worst_quality(WorkMesh& work, int sweeps, double target) {
+  if (sweeps <= 0 || work.quads.empty()) return {};
+  const NodeRings rings(work);
+  return optimize_worst_quality(work, rings, sweeps, target);
 }
 
 }  // namespace quadsplit::detail

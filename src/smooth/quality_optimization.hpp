@@ -2,8 +2,10 @@
 // A guarded local optimisation that raises the worst element quality.
 
 #include <cstddef>
+#include <vector>
 
 #include "core/work_mesh.hpp"
+#include "smooth/node_rings.hpp"
 
 namespace quadsplit::detail {
 
@@ -12,12 +14,19 @@ struct OptimizeStats {
   std::size_t moves = 0;  ///< accepted moves
 };
 
-/// For every free node whose worst incident quad has a scaled Jacobian below
-/// `target`, a pattern search (steps in 8 directions, halving) looks for a
-/// position that raises the worst scaled Jacobian of its quads; a move is
-/// kept only if it does, with the quads staying strictly convex and clear.
-/// So the mesh's minimum scaled Jacobian never decreases. At most `sweeps`
-/// sweeps; stops early when a sweep moves nothing.
+/// For every movable node with a quad whose scaled Jacobian is below
+/// `target`, a pattern search (steps in 8 directions from a quarter of its
+/// shortest edge, halving to 1/64) looks for the position that maximises
+/// the worst scaled Jacobian of its quads; a move is kept only if it raises
+/// that worst value, with every quad strictly convex and clear. So the mesh
+/// minimum never decreases. At most `sweeps` sweeps, each over the nodes of
+/// the quads below target; stops when a sweep moves nothing. O(nodes) to
+/// find the candidates, then O(candidates).
+/// `cache` as for smoothing_sweeps.
+OptimizeStats optimize_worst_quality(WorkMesh& work, const NodeRings& rings, int sweeps, double target,
+                                     std::vector<double>* cache = nullptr);
+
+/// The same with rings built here.
 OptimizeStats optimize_worst_quality(WorkMesh& work, int sweeps, double target = 0.6);
 
 }  // namespace quadsplit::detail

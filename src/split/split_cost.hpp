@@ -2,6 +2,8 @@
 // The terms of the splitting-line cost (Bastian & Li 2003, eqs. 1-9, as read
 // in docs/algorithm.md). Each is dimensionless and roughly in [0, 1].
 
+#include "quadsplit/mesh.hpp"
+
 namespace quadsplit::detail {
 
 /// alpha: area balance |A2 - A1| / (A1 + A2) of the two halves.
@@ -14,6 +16,9 @@ double length_term(double length, double diagonal);
 /// (too sharp to cut), 1 above 2pi/3, linear in between.
 double cut_allowance(double theta);
 
+/// The same with the ramp from start to end (radians, start < end).
+double cut_allowance(double theta, double start, double end);
+
 /// phi: perpendicularity. theta1 = alpha1 + alpha2 and theta2 = alpha3 +
 /// alpha4 are the interior angles at the two ends, alpha_i the angles the
 /// cut makes with the boundary edges there. psi = (|a1-a2| + |a3-a4|) /
@@ -21,6 +26,9 @@ double cut_allowance(double theta);
 /// phi = (1 - z1 z2) + z1 z2 psi with z = cut_allowance(theta): 1 when an
 /// end is too sharp, psi when both are wide, continuous in between.
 double angle_term(double alpha1, double alpha2, double alpha3, double alpha4);
+
+/// The same with the ramp of `weights` (ramp_start, ramp_end in degrees).
+double angle_term(double alpha1, double alpha2, double alpha3, double alpha4, const CostWeights& weights);
 
 /// Penalty for giving a node one more edge: with delta = (valence + 1) -
 /// ideal valence, 4 if delta <= 0, 36 if delta == 1, 36 delta^2 beyond.

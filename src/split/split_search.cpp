@@ -155,7 +155,7 @@ class SplitSearch {
     if (!(alpha1 > min_angle_ && alpha1 < g_.theta[a] - min_angle_)) return INFINITY;
     const double alpha3 = wrap_positive(d + kPi - g_.dir_next[b]);
     if (!(alpha3 > min_angle_ && alpha3 < g_.theta[b] - min_angle_)) return INFINITY;
-    f += w_.angle * angle_term(alpha1, g_.theta[a] - alpha1, alpha3, g_.theta[b] - alpha3);
+    f += w_.angle * angle_term(alpha1, g_.theta[a] - alpha1, alpha3, g_.theta[b] - alpha3, w_);
     if (w_.node_error > 0.0) {
       const double want = wanted_edges(work_, na, nb) - 1.0;
       const int m = nodes_on_split(work_, na, nb, a, b, n_);

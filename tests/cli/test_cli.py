@@ -78,6 +78,7 @@ def errors(exe, folder):
         "unknown format": ["mesh", "square.poly", "-o", "out/m.msh", "--format", "msh3"],
         "abaqus element on msh": ["mesh", "square.poly", "-o", "out/m.msh", "--abaqus-element", "CPS4"],
         "unknown abaqus element": ["mesh", "square.poly", "-o", "out/m.inp", "--abaqus-element", "C3D8"],
+        "unknown smoother": ["mesh", "square.poly", "-o", "out/m.msh", "--smoother", "spline"],
         "check without mesh": ["check"],
         "check missing mesh": ["check", "absent.msh"],
         "check unreadable mesh": ["check", "garbage.poly"],
@@ -92,6 +93,7 @@ def errors(exe, folder):
         "abaqus element on msh": "--abaqus-element",
         "unknown abaqus element": "C3D8",
         "check missing mesh": "absent.msh",
+        "unknown smoother": "spline",
     }
     before = files_in(folder)
     for name, args in cases.items():
@@ -158,14 +160,73 @@ def mesh(exe, folder):
     r = run(exe, folder, "mesh", "square.poly", "-o", "out/h.msh", "--size", "0.1", "--report", "out/h.json")
     with open(os.path.join(folder, "out/h.json")) as f:
         report = json.load(f)
-    check(list(report) == REPORT_KEYS + ["histograms"], f"report keys {list(report)}")
+    check(list(report) == REPORT_KEYS + ["histograms", "stages"], f"report keys {list(report)}")
     hist = report.get("histograms", {})
     check(sum(hist.get("scaled_jacobian", {}).get("counts", [])) == report["quads"], f"SJ histogram {hist}")
     angles = hist.get("angle_deg", {})
     check(sum(angles.get("counts", [])) + angles.get("above", 0) == 4 * report["quads"], f"angle histogram {angles}")
     leftovers = [f for f in files_in(folder) if ".tmp-" in f]
     check(leftovers == [], f"temporary files left: {leftovers}")
+    quality_stages(exe, folder)
     return 0
+
+
+def plate_poly():
+    """A 2 x 1 plate (h = 0.1) with an off-centre round hole: splitting leaves work for every stage."""
+    import math
+    outer = [(0.1 * i, 0.0) for i in range(20)] + [(2.0, 0.1 * i) for i in range(10)]
+    outer += [(2.0 - 0.1 * i, 1.0) for i in range(20)] + [(0.0, 1.0 - 0.1 * i) for i in range(10)]
+    hole = [(0.7 + 0.25 * math.cos(-2 * math.pi * k / 16), 0.45 + 0.25 * math.sin(-2 * math.pi * k / 16))
+            for k in range(16)]
+    pts = outer + hole
+    lines = [f"{len(pts)} 2 0 0"] + [f"{i + 1} {x!r} {y!r}" for i, (x, y) in enumerate(pts)]
+    segs = [(i, (i + 1) % len(outer)) for i in range(len(outer))]
+    segs += [(len(outer) + k, len(outer) + (k + 1) % len(hole)) for k in range(len(hole))]
+    lines += [f"{len(segs)} 0"] + [f"{k + 1} {a + 1} {b + 1}" for k, (a, b) in enumerate(segs)]
+    lines += ["1", "1 0.7 0.45"]
+    return "\n".join(lines) + "\n"
+
+
+STAGE_KEYS = ["name", "moves", "min_scaled_jacobian_before", "min_scaled_jacobian_after", "seconds"]
+
+
+def quality_stages(exe, folder):
+    """--smoother and --no-cleanup pick the stages; the report lists them, and none lowers the minimum SJ."""
+    with open(os.path.join(folder, "plate.poly"), "w") as f:
+        f.write(plate_poly())
+    runs = (
+        ([], ["cleanup", "smooth:laplace", "optimize"]),
+        (["--smoother", "laplace"], ["cleanup", "smooth:laplace", "optimize"]),
+        (["--smoother", "angle"], ["cleanup", "smooth:angle", "optimize"]),
+        (["--smoother", "optimize", "--no-cleanup"], ["optimize"]),
+        (["--no-cleanup"], ["smooth:laplace", "optimize"]),
+        (["--smooth", "0"], ["cleanup"]),
+        (["--smooth", "0", "--no-cleanup"], []),
+    )
+    minima = {}
+    for args, names in runs:
+        r = run(exe, folder, "mesh", "plate.poly", "-o", "out/p.msh", "--report", "out/p.json", *args)
+        check(r.returncode == 0, f"stages {args}: exit {r.returncode}, stderr {r.stderr!r}")
+        if r.returncode != 0:
+            continue
+        with open(os.path.join(folder, "out/p.json")) as f:
+            report = json.load(f)
+        stages = report.get("stages", [])
+        check([s.get("name") for s in stages] == names, f"stages {args}: {stages}")
+        for s in stages:
+            check(list(s) == STAGE_KEYS, f"stage keys {list(s)}")
+            check(s["min_scaled_jacobian_after"] >= s["min_scaled_jacobian_before"],
+                  f"stages {args}: {s['name']} lowered the minimum SJ: {s}")
+            check(s["moves"] >= 0 and s["seconds"] >= 0, f"stages {args}: {s}")
+        for a, b in zip(stages, stages[1:]):
+            check(a["min_scaled_jacobian_after"] == b["min_scaled_jacobian_before"], f"stages {args} do not chain")
+        if stages:
+            check(abs(stages[-1]["min_scaled_jacobian_after"] - report["quality"]["min_scaled_jacobian"]) < 1e-12,
+                  f"stages {args}: last stage's minimum is not the report's")
+        minima[tuple(args)] = report["quality"]["min_scaled_jacobian"]
+    if () in minima and ("--smooth", "0", "--no-cleanup") in minima:
+        check(minima[()] > minima[("--smooth", "0", "--no-cleanup")],
+              f"the default stages did not raise the minimum SJ of the split mesh: {minima}")
 
 
 def gmsh_square(folder):

@@ -1,0 +1,56 @@
+#pragma once
+// Quads with their edge neighbours (twin half-edges) and an undo log: what
+// the topological clean-up edits locally and rolls back when a move does
+// not pay off.
+
+#include <cstdint>
+#include <vector>
+
+#include "core/work_mesh.hpp"
+
+namespace quadsplit::detail {
+
+/// Half-edge h = 4 q + k is side k of quad q, from quads[q][k] to
+/// quads[q][(k+1) % 4]; twin[h] is the same edge in the other quad (-1 on
+/// the mesh boundary). Every change goes through set_* so that it can be undone.
+class QuadTopology {
+ public:
+  explicit QuadTopology(WorkMesh& work);
+
+  WorkMesh& work;
+  std::vector<std::int32_t> twin;
+  std::vector<std::uint8_t> dead;      ///< quad removed
+  std::vector<std::int32_t> corner;    ///< per node: a half-edge leaving it (-1: unused)
+  std::vector<std::int32_t> valence;   ///< quads around each interior node
+  std::vector<std::uint8_t> free;      ///< movable interior node whose topology may change
+
+  /// Half-edges leaving interior node v, counter-clockwise; false if its star is not closed.
+  bool star(NodeId v, std::vector<std::int32_t>& out) const;
+  NodeId from(std::int32_t h) const { return work.quads[h >> 2][h & 3]; }
+  NodeId to(std::int32_t h) const { return work.quads[h >> 2][((h & 3) + 1) & 3]; }
+  static std::int32_t next(std::int32_t h) { return (h & ~3) | ((h + 1) & 3); }
+  static std::int32_t prev(std::int32_t h) { return (h & ~3) | ((h + 3) & 3); }
+
+  void set_corner(std::int32_t q, int k, NodeId v);
+  void set_twin(std::int32_t h, std::int32_t t);
+  void set_dead(std::int32_t q);
+  void set_point(NodeId v, const Point& p);
+  void set_valence(NodeId v, std::int32_t val);
+  void set_node_corner(NodeId v, std::int32_t h);
+
+  std::size_t mark() const { return log_.size(); }
+  void undo_to(std::size_t mark);
+  void forget() { log_.clear(); }
+
+ private:
+  enum class What : std::uint8_t { corner, twin, dead, point, valence, node_corner };
+  struct Entry {
+    What what;
+    std::int32_t index;
+    int k;
+    double x, y;  // old value (ints in x)
+  };
+  std::vector<Entry> log_;
+};
+
+}  // namespace quadsplit::detail

@@ -1,0 +1,252 @@
+#include "cleanup/topological_cleanup.hpp"
+
+#include <algorithm>
+#include <array>
+#include <vector>
+
+#include "cleanup/quad_topology.hpp"
+#include "smooth/ring_quality.hpp"
+
+namespace quadsplit::detail {
+namespace {
+
+constexpr double kFloor = 0.5;        // a move may lower good quads down to this, never below the mesh minimum
+constexpr double kSwapGain = 0.05;    // a rotation that keeps irregularity must gain this much worst quality
+constexpr int kRelaxSteps = 4;
+
+// Irregular nodes first (the share users see), then how far they are from 4.
+int irregularity(std::int32_t valence) { return (valence != 4 ? 64 : 0) + (valence - 4) * (valence - 4); }
+
+class Cleanup {
+ public:
+  Cleanup(WorkMesh& work, double mesh_min) : t_(work) {
+    double m = mesh_min;
+    if (m < -1.0) {
+      m = 2.0;
+      for (const Quad& q : work.quads) m = std::min(m, quality(q));
+    }
+    floor_ = std::max(m + 1e-12, kFloor);
+  }
+
+  CleanupStats run(int passes) {
+    CleanupStats stats;
+    for (int p = 0; p < passes; ++p) {
+      std::size_t changed = 0;
+      const std::size_t nq = t_.work.quads.size();
+      for (std::size_t q = 0; q < nq; ++q)
+        for (int k = 0; k < 2; ++k)
+          if (!t_.dead[q] && try_collapse(static_cast<std::int32_t>(q), k)) ++stats.collapses, ++changed;
+      for (std::size_t h = 0; h < 4 * nq; ++h) {
+        const auto hh = static_cast<std::int32_t>(h);
+        if (!t_.dead[h >> 2] && t_.twin[h] > hh && try_swap(hh)) ++stats.swaps, ++changed;
+      }
+      ++stats.passes;
+      if (changed == 0) break;
+    }
+    std::vector<Quad>& quads = t_.work.quads;
+    std::size_t w = 0;
+    for (std::size_t q = 0; q < quads.size(); ++q)
+      if (!t_.dead[q]) quads[w++] = quads[q];
+    quads.resize(w);
+    return stats;
+  }
+
+ private:
+  QuadTopology t_;
+  double floor_ = kFloor;
+  std::vector<std::int32_t> star_, star2_, around_;
+
+  double quality(const Quad& q) const {
+    const auto& p = t_.work.pts;
+    return checked_quad_quality(p[q[0]], p[q[1]], p[q[2]], p[q[3]], t_.work.clearance);
+  }
+  bool usable(NodeId v) const { return t_.free[v] && t_.corner[v] >= 0; }
+
+  // Distinct live quads around the nodes (all interior), in around_.
+  void collect_quads(const NodeId* nodes, int n) {
+    around_.clear();
+    for (int i = 0; i < n; ++i) {
+      if (!t_.star(nodes[i], star2_)) continue;
+      for (std::int32_t h : star2_) around_.push_back(h >> 2);
+    }
+    std::sort(around_.begin(), around_.end());
+    around_.erase(std::unique(around_.begin(), around_.end()), around_.end());
+  }
+  // Worst quality over around_ (-1 if one is invalid).
+  double worst_around() const {
+    double m = 2.0;
+    for (std::int32_t q : around_) {
+      const double s = quality(t_.work.quads[q]);
+      if (s < 0.0) return -1.0;
+      m = std::min(m, s);
+    }
+    return m;
+  }
+  double worst_near(const NodeId* nodes, int n) {
+    collect_quads(nodes, n);
+    return worst_around();
+  }
+
+  bool has_edge(NodeId x, NodeId y) {
+    if (!t_.star(x, star2_)) return true;
+    for (std::int32_t h : star2_)
+      if (t_.to(h) == y) return true;
+    return false;
+  }
+
+  // A few Gauss-Seidel Laplacian steps on the given (interior) nodes.
+  void relax(const NodeId* nodes, int n) {
+    for (int it = 0; it < kRelaxSteps; ++it)
+      for (int i = 0; i < n; ++i) {
+        if (!t_.star(nodes[i], star2_) || star2_.empty()) continue;
+        double sx = 0, sy = 0;
+        for (std::int32_t h : star2_) {
+          const Point& p = t_.work.pts[t_.to(h)];
+          sx += p.x;
+          sy += p.y;
+        }
+        const double k = static_cast<double>(star2_.size());
+        t_.set_point(nodes[i], {sx / k, sy / k});
+      }
+  }
+
+  bool accept(double before, double after) const { return after > 0.0 && after >= std::min(before, floor_); }
+
+  bool try_collapse(std::int32_t q, int k) {
+    const Quad quad = t_.work.quads[q];
+    const NodeId a = quad[k], b = quad[k + 1], c = quad[(k + 2) % 4], d = quad[(k + 3) % 4];
+    if (!usable(a) || !usable(b) || !usable(c) || !usable(d)) return false;
+    if (t_.valence[a] != 3 || t_.valence[c] != 3 || t_.valence[b] < 4 || t_.valence[d] < 4) return false;
+    const int gain = irregularity(3) + irregularity(3) + irregularity(t_.valence[b]) + irregularity(t_.valence[d]) -
+                     irregularity(4) - irregularity(t_.valence[b] - 1) - irregularity(t_.valence[d] - 1);
+    if (gain <= 0) return false;
+    // The third neighbours of a and c must differ (else two edges would merge).
+    NodeId x = -1, y = -1;
+    if (!t_.star(a, star_)) return false;
+    for (std::int32_t h : star_)
+      if (t_.to(h) != b && t_.to(h) != d) x = t_.to(h);
+    if (!t_.star(c, star_)) return false;
+    for (std::int32_t h : star_)
+      if (t_.to(h) != b && t_.to(h) != d) y = t_.to(h);
+    if (x < 0 || y < 0 || x == y || x == c || y == a) return false;
+    const NodeId old_nodes[4] = {a, b, c, d};
+    const double before = worst_near(old_nodes, 4);
+    if (before < 0.0) return false;
+
+    const std::size_t mark = t_.mark();
+    const std::int32_t h_ab = 4 * q + k, h_bc = QuadTopology::next(h_ab), h_cd = QuadTopology::next(h_bc),
+                       h_da = QuadTopology::next(h_cd);
+    const std::int32_t t1 = t_.twin[h_ab], t2 = t_.twin[h_bc], t3 = t_.twin[h_cd], t4 = t_.twin[h_da];
+    if (t1 < 0 || t2 < 0 || t3 < 0 || t4 < 0) return false;
+    t_.star(c, star_);
+    for (std::int32_t h : star_)
+      if ((h >> 2) != q) t_.set_corner(h >> 2, h & 3, a);
+    t_.set_twin(t1, t2);
+    t_.set_twin(t2, t1);
+    t_.set_twin(t3, t4);
+    t_.set_twin(t4, t3);
+    t_.set_dead(q);
+    t_.set_node_corner(a, t4);
+    t_.set_node_corner(b, t1);
+    t_.set_node_corner(d, t3);
+    t_.set_node_corner(c, -1);
+    t_.set_valence(a, 4);
+    t_.set_valence(b, t_.valence[b] - 1);
+    t_.set_valence(d, t_.valence[d] - 1);
+    t_.set_valence(c, 0);
+    const Point &pa = t_.work.pts[a], &pc = t_.work.pts[c];
+    t_.set_point(a, {0.5 * (pa.x + pc.x), 0.5 * (pa.y + pc.y)});
+    const NodeId moved[3] = {a, b, d};
+    relax(moved, 3);
+    const double after = worst_near(moved, 3);
+    if (accept(before, after)) {
+      t_.forget();
+      return true;
+    }
+    t_.undo_to(mark);
+    return false;
+  }
+
+  bool try_swap(std::int32_t h) {
+    const std::int32_t tw = t_.twin[h];
+    const std::int32_t q1 = h >> 2, q2 = tw >> 2;
+    if (q1 == q2 || t_.dead[q2]) return false;
+    const int k1 = h & 3, k2 = tw & 3;
+    const Quad Q1 = t_.work.quads[q1], Q2 = t_.work.quads[q2];
+    const NodeId a = Q1[k1], b = Q1[(k1 + 1) % 4];
+    if (!usable(a) || !usable(b) || t_.valence[a] < 4 || t_.valence[b] < 4) return false;
+    // The hexagon b, c, d, a, e, f (counter-clockwise) and its outer half-edges' twins.
+    const std::array<NodeId, 6> H = {b, Q1[(k1 + 2) % 4], Q1[(k1 + 3) % 4], a, Q2[(k2 + 2) % 4], Q2[(k2 + 3) % 4]};
+    for (int i = 0; i < 6; ++i)
+      for (int j = i + 1; j < 6; ++j)
+        if (H[i] == H[j]) return false;
+    std::array<std::int32_t, 6> ext{};
+    ext[0] = t_.twin[4 * q1 + (k1 + 1) % 4];  // b->c
+    ext[1] = t_.twin[4 * q1 + (k1 + 2) % 4];  // c->d
+    ext[2] = t_.twin[4 * q1 + (k1 + 3) % 4];  // d->a
+    ext[3] = t_.twin[4 * q2 + (k2 + 1) % 4];  // a->e
+    ext[4] = t_.twin[4 * q2 + (k2 + 2) % 4];  // e->f
+    ext[5] = t_.twin[4 * q2 + (k2 + 3) % 4];  // f->b
+    const int base = irregularity(t_.valence[a] - 1) - irregularity(t_.valence[a]) +
+                     irregularity(t_.valence[b] - 1) - irregularity(t_.valence[b]);
+    std::array<NodeId, 6> hex_free{};
+    int nfree = 0;
+    for (NodeId v : H)
+      if (usable(v)) hex_free[nfree++] = v;
+    double before = -2.0;
+    for (int s = 1; s <= 2; ++s) {
+      const NodeId x = H[s], y = H[s + 3];
+      if (!usable(x) || !usable(y)) continue;
+      const int gain = -(base + irregularity(t_.valence[x] + 1) - irregularity(t_.valence[x]) +
+                         irregularity(t_.valence[y] + 1) - irregularity(t_.valence[y]));
+      if (gain < 0) continue;
+      if (has_edge(x, y)) continue;
+      if (before < -1.0) {
+        before = worst_near(hex_free.data(), nfree);
+        if (before < 0.0) return false;
+      }
+      const std::size_t mark = t_.mark();
+      // Quad A = H[s..s+3] in q1, quad B = H[s+3..s+6] in q2; side 3 of each is the new diagonal.
+      for (int i = 0; i < 4; ++i) {
+        t_.set_corner(q1, i, H[(s + i) % 6]);
+        t_.set_corner(q2, i, H[(s + 3 + i) % 6]);
+      }
+      for (int i = 0; i < 3; ++i) {
+        const std::int32_t ea = ext[(s + i) % 6], eb = ext[(s + 3 + i) % 6];
+        t_.set_twin(4 * q1 + i, ea);
+        if (ea >= 0) t_.set_twin(ea, 4 * q1 + i);
+        t_.set_twin(4 * q2 + i, eb);
+        if (eb >= 0) t_.set_twin(eb, 4 * q2 + i);
+      }
+      t_.set_twin(4 * q1 + 3, 4 * q2 + 3);
+      t_.set_twin(4 * q2 + 3, 4 * q1 + 3);
+      for (int i = 0; i < 4; ++i) {
+        t_.set_node_corner(H[(s + i) % 6], 4 * q1 + i);
+        if (i > 0) t_.set_node_corner(H[(s + 3 + i) % 6], 4 * q2 + i);
+      }
+      t_.set_valence(a, t_.valence[a] - 1);
+      t_.set_valence(b, t_.valence[b] - 1);
+      t_.set_valence(x, t_.valence[x] + 1);
+      t_.set_valence(y, t_.valence[y] + 1);
+      relax(hex_free.data(), nfree);
+      const double after = worst_near(hex_free.data(), nfree);
+      const bool ok = gain > 0 ? accept(before, after) : (after > 0.0 && after >= before + kSwapGain);
+      if (ok) {
+        t_.forget();
+        return true;
+      }
+      t_.undo_to(mark);
+    }
+    return false;
+  }
+};
+
+}  // namespace
+
+CleanupStats topological_cleanup(WorkMesh& work, int passes, double mesh_min) {
+  if (work.quads.empty() || passes <= 0) return {};
+  Cleanup c(work, mesh_min);
+  return c.run(passes);
+}
+
+}  // namespace quadsplit::detail

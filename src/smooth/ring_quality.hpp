@@ -1,0 +1,82 @@
+#pragma once
+// Scaled Jacobian of the quads around one node at a trial position, with the
+// validity tests of the mesh (strictly convex, clear of slivers) folded in.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "core/work_mesh.hpp"
+#include "geometry/convex_quad.hpp"
+#include "smooth/node_rings.hpp"
+
+namespace quadsplit::detail {
+
+/// Scaled Jacobian of quad (p, a, o, b), counter-clockwise: the smallest
+/// corner sine. Returns -1 if the quad is not strictly convex (exact test
+/// when the rounded value is near 0) or closer to a sliver than
+/// `clearance` (exact distances only when the cheap bound, shortest edge x
+/// smallest sine, cannot decide).
+inline double checked_quad_quality(const Point& p, const Point& a, const Point& o, const Point& b,
+                                   double clearance) {
+  const double e0x = a.x - p.x, e0y = a.y - p.y;  // p -> a
+  const double e1x = o.x - a.x, e1y = o.y - a.y;  // a -> o
+  const double e2x = b.x - o.x, e2y = b.y - o.y;  // o -> b
+  const double e3x = p.x - b.x, e3y = p.y - b.y;  // b -> p
+  const double l0 = std::sqrt(e0x * e0x + e0y * e0y), l1 = std::sqrt(e1x * e1x + e1y * e1y);
+  const double l2 = std::sqrt(e2x * e2x + e2y * e2y), l3 = std::sqrt(e3x * e3x + e3y * e3y);
+  // Corner sine = cross(incoming, outgoing) / lengths for a counter-clockwise quad.
+  const double cp = (e3x * e0y - e3y * e0x) / (l3 * l0);
+  const double ca = (e0x * e1y - e0y * e1x) / (l0 * l1);
+  const double co = (e1x * e2y - e1y * e2x) / (l1 * l2);
+  const double cb = (e2x * e3y - e2y * e3x) / (l2 * l3);
+  const double sj = std::min(std::min(cp, ca), std::min(co, cb));
+  if (!(sj > 1e-10) && !strictly_convex(p, a, o, b)) return -1.0;
+  if (!(sj > 0.0)) return -1.0;
+  const double shortest = std::min(std::min(l0, l1), std::min(l2, l3));
+  if (!(0.99 * shortest * sj > clearance) && !(quad_clearance(p, a, o, b) > clearance)) return -1.0;
+  return sj;
+}
+
+/// Per-quad scaled Jacobian of every quad (the smoothers' cache), -1 for a quad that is not valid.
+inline std::vector<double> quad_qualities(const WorkMesh& work) {
+  std::vector<double> sj(work.quads.size());
+  for (std::size_t k = 0; k < work.quads.size(); ++k) {
+    const Quad& q = work.quads[k];
+    sj[k] = checked_quad_quality(work.pts[q[0]], work.pts[q[1]], work.pts[q[2]], work.pts[q[3]], work.clearance);
+  }
+  return sj;
+}
+
+/// Worst scaled Jacobian of v's quads with v at p; writes each quad's value
+/// to out[0 .. ring size). Returns -1 as soon as one quad is invalid.
+inline double ring_quality(const WorkMesh& work, const NodeRings& rings, NodeId v, const Point& p, double* out) {
+  const std::int32_t b = rings.begin(v), e = rings.end(v);
+  double worst = 2.0;
+  for (std::int32_t i = b; i < e; ++i) {
+    const NodeId next = rings.slots[i + 1 < e ? i + 1 : b].nbr;
+    const double q = checked_quad_quality(p, work.pts[rings.slots[i].nbr], work.pts[rings.slots[i].opp], work.pts[next],
+                                          work.clearance);
+    if (q < 0.0) return -1.0;
+    out[i - b] = q;
+    worst = std::min(worst, q);
+  }
+  return worst;
+}
+
+/// Worst cached value over v's quads.
+inline double cached_ring_quality(const NodeRings& rings, const std::vector<double>& sj, NodeId v) {
+  double worst = 2.0;
+  for (std::int32_t i = rings.begin(v); i < rings.end(v); ++i) worst = std::min(worst, sj[rings.slots[i].quad]);
+  return worst;
+}
+
+/// Smallest value of a cache (2 when empty).
+inline double min_of(const std::vector<double>& sj) {
+  double m = 2.0;
+  for (double q : sj) m = std::min(m, q);
+  return m;
+}
+
+}  // namespace quadsplit::detail
