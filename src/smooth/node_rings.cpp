@@ -13,15 +13,13 @@ NodeRings::NodeRings(const WorkMesh& work) {
   for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
   const std::size_t corners = static_cast<std::size_t>(start[nv]);
   slots.resize(corners);
-  std::vector<NodeId> prev(corners);  // edge neighbour entering v in the slot's quad
   {
     std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
     for (std::size_t k = 0; k < work.quads.size(); ++k) {
       const Quad& q = work.quads[k];
       for (int i = 0; i < 4; ++i) {
         const std::int32_t s = fill[q[i]]++;
-        slots[s] = {q[(i + 1) & 3], q[(i + 2) & 3], static_cast<std::int32_t>(k)};
-        prev[s] = q[(i + 3) & 3];
+        slots[s] = {q[(i + 1) & 3], q[(i + 2) & 3], static_cast<std::int32_t>(k), q[(i + 3) & 3]};
       }
     }
   }
@@ -34,15 +32,14 @@ NodeRings::NodeRings(const WorkMesh& work) {
     bool closed = true;
     for (std::int32_t i = b; i + 1 < e; ++i) {
       std::int32_t j = i + 1;
-      while (j < e && slots[j].nbr != prev[i]) ++j;
+      while (j < e && slots[j].nbr != slots[i].prev) ++j;
       if (j == e) {
         closed = false;
         break;
       }
       std::swap(slots[i + 1], slots[j]);
-      std::swap(prev[i + 1], prev[j]);
     }
-    if (closed && prev[e - 1] == slots[b].nbr) movable[v] = 1;
+    if (closed && slots[e - 1].prev == slots[b].nbr) movable[v] = 1;
   }
 }
 

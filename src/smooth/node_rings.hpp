@@ -19,11 +19,12 @@ struct RingSlot {
   NodeId nbr;          ///< edge neighbour leaving v in the slot's quad
   NodeId opp;          ///< the slot quad's corner opposite v
   std::int32_t quad;   ///< the slot's quad index
+  NodeId prev;         ///< edge neighbour entering v in the slot's quad (= the next slot's nbr)
 };
 
 struct NodeRings {
   std::vector<std::int32_t> start;  ///< size nodes + 1
-  std::vector<RingSlot> slots;      ///< one per quad corner, grouped by node (one cache line per ring)
+  std::vector<RingSlot> slots;      ///< one per quad corner, grouped by node (16 bytes each, one cache line per ring of 4)
   std::vector<std::uint8_t> movable;
   std::int32_t max_ring = 0;        ///< most quads around one node
 

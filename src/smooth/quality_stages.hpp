@@ -11,8 +11,8 @@ namespace quadsplit::detail {
 
 /// Sweep count and tolerance of the default smoothing (documented in docs/quality.md).
 inline constexpr double kSmoothTolerance = 1e-3;  ///< of a node's mean edge length
-inline constexpr int kOptimizeSweeps = 4;         ///< repair sweeps after laplace / angle
-inline constexpr double kOptimizeTarget = 0.75;   ///< quads below this are repaired
+inline constexpr int kOptimizeSweeps = 8;         ///< repair sweeps after laplace / angle
+inline constexpr double kOptimizeTarget = 0.9;    ///< quads below this are repaired
 
 /// Runs, as the options say: "cleanup" (topological_cleanup), then with
 /// smooth_sweeps > 0 either "smooth:laplace" or "smooth:angle" followed by
