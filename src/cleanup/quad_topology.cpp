@@ -6,7 +6,8 @@ namespace quadsplit::detail {
 
 QuadTopology::QuadTopology(WorkMesh& w) : work(w) {
   const std::size_t nq = w.quads.size(), nv = w.size();
-  twin.assign(4 * nq, -1);
+  twin = HugePageArray<std::int32_t>(4 * nq);
+  for (std::size_t h = 0; h < 4 * nq; ++h) twin[h] = -1;
   dead.assign(nq, 0);
   corner.assign(nv, -1);
   valence.assign(nv, 0);
@@ -17,7 +18,7 @@ QuadTopology::QuadTopology(WorkMesh& w) : work(w) {
   for (const Quad& q : w.quads)
     for (NodeId v : q) ++start[v + 1];
   for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
-  std::vector<std::int32_t> leaving(static_cast<std::size_t>(start[nv]));
+  HugePageArray<std::int32_t> leaving(static_cast<std::size_t>(start[nv]));
   {
     std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
     for (std::size_t q = 0; q < nq; ++q)

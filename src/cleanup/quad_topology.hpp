@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/work_mesh.hpp"
+#include "smooth/huge_page_array.hpp"
 
 namespace quadsplit::detail {
 
@@ -18,7 +19,7 @@ class QuadTopology {
   explicit QuadTopology(WorkMesh& work);
 
   WorkMesh& work;
-  std::vector<std::int32_t> twin;
+  HugePageArray<std::int32_t> twin;   ///< 4 per quad
   std::vector<std::uint8_t> dead;      ///< quad removed
   std::vector<std::int32_t> corner;    ///< per node: a half-edge leaving it (-1: unused)
   std::vector<std::int32_t> valence;   ///< quads around each interior node

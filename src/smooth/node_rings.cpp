@@ -12,7 +12,7 @@ NodeRings::NodeRings(const WorkMesh& work) {
     for (NodeId v : q) ++start[v + 1];
   for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
   const std::size_t corners = static_cast<std::size_t>(start[nv]);
-  slots.resize(corners);
+  slots = HugePageArray<RingSlot>(corners);
   {
     std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
     for (std::size_t k = 0; k < work.quads.size(); ++k) {

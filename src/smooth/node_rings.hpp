@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/work_mesh.hpp"
+#include "smooth/huge_page_array.hpp"
 
 namespace quadsplit::detail {
 
@@ -24,7 +25,7 @@ struct RingSlot {
 
 struct NodeRings {
   std::vector<std::int32_t> start;  ///< size nodes + 1
-  std::vector<RingSlot> slots;      ///< one per quad corner, grouped by node (16 bytes each, one cache line per ring of 4)
+  HugePageArray<RingSlot> slots;    ///< one per quad corner, grouped by node (16 bytes each, one cache line per ring of 4)
   std::vector<std::uint8_t> movable;
   std::int32_t max_ring = 0;        ///< most quads around one node
 

@@ -80,31 +80,33 @@ SmoothStats smoothing_sweeps(WorkMesh& work, const NodeRings& rings, const Sweep
     floor = std::max(o.floor, min_of(sj) + 1e-12);
   }
   std::vector<double> trial(static_cast<std::size_t>(rings.max_ring));
-  // Sweep in which each node last moved (-2: never); with a tolerance, only
-  // nodes near a node moved in the previous sweep are visited.
-  std::vector<int> last_moved(o.tolerance > 0.0 ? nv : 0, -2);
+  // With a tolerance, a sweep after the first visits only the nodes in the
+  // rings of the nodes the previous sweep moved (in node order): O(moved).
+  const bool track = o.tolerance > 0.0;
+  std::vector<NodeId> active, next;
+  std::vector<int> queued(track ? nv : 0, -1);  // sweep a node is queued for
   const double tol2 = o.tolerance * o.tolerance;
+  auto queue = [&](NodeId x, int sweep) {
+    if (rings.movable[x] && queued[x] != sweep) {
+      queued[x] = sweep;
+      next.push_back(x);
+    }
+  };
   for (int s = 0; s < o.sweeps; ++s) {
-    bool any = false;
-    for (std::size_t i = 0; i < nv; ++i) {
-      const auto v = static_cast<NodeId>(i);
+    const bool all = s == 0 || !track;
+    const std::size_t count = all ? nv : active.size();
+    for (std::size_t i = 0; i < count; ++i) {
+      const auto v = all ? static_cast<NodeId>(i) : active[i];
       if (!rings.movable[v]) continue;
       const std::int32_t b = rings.begin(v), e = rings.end(v);
-      if (s > 0 && o.tolerance > 0.0) {
-        bool near = last_moved[v] >= s - 1;
-        for (std::int32_t k = b; k < e && !near; ++k)
-          near = last_moved[rings.slots[k].nbr] >= s - 1 || last_moved[rings.slots[k].opp] >= s - 1;
-        if (!near) continue;
-      }
       double h2 = 0.0;
       const Point target =
           o.kind == SweepKind::angle ? angle_target(work, rings, v, h2) : laplace_target(work, rings, v, h2);
       const Point old = work.pts[v];
       double dx = o.relaxation * (target.x - old.x), dy = o.relaxation * (target.y - old.y);
-      if (o.tolerance > 0.0 && dx * dx + dy * dy <= tol2 * h2) continue;
+      if (track && dx * dx + dy * dy <= tol2 * h2) continue;
       if (!std::isfinite(dx) || !std::isfinite(dy)) continue;
-      // Validity alone: no worse clearance than the quads have now (when below the mesh's).
-      double before = o.quality_guard ? cached_ring_quality(rings, sj, v) : 0.0;
+      const double before = o.quality_guard ? cached_ring_quality(rings, sj, v) : 0.0;
       bool moved = false;
       for (int attempt = 0; attempt < 3 && !moved; ++attempt, dx *= 0.5, dy *= 0.5) {
         const Point p{old.x + dx, old.y + dy};
@@ -115,9 +117,12 @@ SmoothStats smoothing_sweeps(WorkMesh& work, const NodeRings& rings, const Sweep
         moved = true;
         if (o.quality_guard)
           for (std::int32_t k = b; k < e; ++k) sj[rings.slots[k].quad] = trial[k - b];
-        if (o.tolerance > 0.0) {
-          last_moved[v] = s;
-          any = any || dx * dx + dy * dy > tol2 * h2;
+        if (track) {
+          queue(v, s + 1);
+          for (std::int32_t k = b; k < e; ++k) {
+            queue(rings.slots[k].nbr, s + 1);
+            queue(rings.slots[k].opp, s + 1);
+          }
         }
       }
       if (moved) {
@@ -127,7 +132,12 @@ SmoothStats smoothing_sweeps(WorkMesh& work, const NodeRings& rings, const Sweep
       }
     }
     ++stats.sweeps;
-    if (o.tolerance > 0.0 && !any) break;
+    if (track) {
+      std::sort(next.begin(), next.end());
+      active.swap(next);
+      next.clear();
+      if (active.empty()) break;
+    }
   }
   return stats;
 }
