@@ -57,7 +57,7 @@ void stage(const char* name, const quadsplit::detail::WorkMesh& input, int repea
     best = std::min(best, cpu_seconds() - t0);
     after = quadsplit::detail::min_scaled_jacobian(w);
   }
-  std::printf("%-22s %9.4f s cpu %10zu moves  min SJ %.4f -> %.4f\n", name, best, moves,
+  std::printf("%-60s %9.4f s cpu %10zu moves  min SJ %.4f -> %.4f\n", name, best, moves,
               quadsplit::detail::min_scaled_jacobian(input), after);
 }
 
@@ -97,6 +97,13 @@ int main(int argc, char** argv) {
   stage("rings+optimize", work, repeats, [](WorkMesh& w) {
     const NodeRings rings(w);
     return optimize_worst_quality(w, rings, kOptimizeSweeps, kOptimizeTarget).moves;
+  });
+  stage("default smoothing (smooth:laplace + optimize, no cleanup)", work, repeats, [](WorkMesh& w) {
+    quadsplit::MeshOptions o;
+    o.cleanup = false;
+    std::size_t moves = 0;
+    for (const auto& s : improve_quality(w, o)) moves += s.moves;
+    return moves;
   });
   stage("all default stages", work, repeats, [](WorkMesh& w) {
     std::size_t moves = 0;
