@@ -177,6 +177,18 @@ class Cleanup {
     if (!usable(a) || !usable(b) || t_.valence[a] < 4 || t_.valence[b] < 4) return false;
     // The hexagon b, c, d, a, e, f (counter-clockwise) and its outer half-edges' twins.
     const std::array<NodeId, 6> H = {b, Q1[(k1 + 2) % 4], Q1[(k1 + 3) % 4], a, Q2[(k2 + 2) % 4], Q2[(k2 + 3) % 4]};
+    {  // Cheap exit first: neither new diagonal can pay off (most edges of a regular region).
+      const int base0 = irregularity(t_.valence[a] - 1) - irregularity(t_.valence[a]) +
+                        irregularity(t_.valence[b] - 1) - irregularity(t_.valence[b]);
+      bool hope = false;
+      for (int s = 1; s <= 2 && !hope; ++s) {
+        const NodeId x = H[s], y = H[s + 3];
+        hope = usable(x) && usable(y) &&
+               base0 + irregularity(t_.valence[x] + 1) - irregularity(t_.valence[x]) +
+                       irregularity(t_.valence[y] + 1) - irregularity(t_.valence[y]) <= 0;
+      }
+      if (!hope) return false;
+    }
     for (int i = 0; i < 6; ++i)
       for (int j = i + 1; j < 6; ++j)
         if (H[i] == H[j]) return false;
@@ -245,6 +257,16 @@ class Cleanup {
 
 CleanupStats topological_cleanup(WorkMesh& work, int passes, double mesh_min) {
   if (work.quads.empty() || passes <= 0) return {};
+  // Every move needs an irregular free node; without one (a structured
+  // mesh) one counting pass is all it costs.
+  {
+    std::vector<std::int32_t> count(work.size(), 0);
+    for (const Quad& q : work.quads)
+      for (NodeId v : q) ++count[v];
+    bool any = false;
+    for (std::size_t v = 0; v < work.size() && !any; ++v) any = !work.fixed[v] && count[v] != 0 && count[v] != 4;
+    if (!any) return {};
+  }
   Cleanup c(work, mesh_min);
   return c.run(passes);
 }

@@ -36,12 +36,15 @@ OptimizeStats optimize_worst_quality(WorkMesh& work, const NodeRings& rings, int
   std::vector<double> trial(static_cast<std::size_t>(rings.max_ring)), best_trial(trial.size());
   std::vector<std::uint8_t> mark(work.size(), 0);
   std::vector<NodeId> candidates;
+  // Sweep in which a node's ring last changed: a node whose ring did not
+  // change since its last search would find the same (no) move again.
+  std::vector<int> changed(work.size(), 0);
   for (int s = 0; s < sweeps; ++s) {
     candidates.clear();
     for (std::size_t k = 0; k < work.quads.size(); ++k) {
       if (!(sj[k] < target)) continue;
       for (NodeId v : work.quads[k])
-        if (rings.movable[v] && !mark[v]) {
+        if (rings.movable[v] && !mark[v] && changed[v] >= s) {
           mark[v] = 1;
           candidates.push_back(v);
         }
@@ -74,7 +77,11 @@ OptimizeStats optimize_worst_quality(WorkMesh& work, const NodeRings& rings, int
       }
       if (!(best_pos == start)) {
         work.pts[v] = best_pos;
-        for (std::int32_t k = rings.begin(v); k < rings.end(v); ++k) sj[rings.slots[k].quad] = best_trial[k - rings.begin(v)];
+        for (std::int32_t k = rings.begin(v); k < rings.end(v); ++k) {
+          sj[rings.slots[k].quad] = best_trial[k - rings.begin(v)];
+          changed[rings.slots[k].nbr] = changed[rings.slots[k].opp] = s + 1;
+        }
+        changed[v] = s + 1;
         ++moved;
       }
     }
