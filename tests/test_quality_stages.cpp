@@ -93,6 +93,17 @@ TEST(QualityStages, CleanupLowersIrregularityOnACircleWithAHole) {
   EXPECT_LT(a.irregular_vertex_fraction, b.irregular_vertex_fraction);
 }
 
+TEST(QualityStages, BadOptionsAreInputErrors) {
+  const quadsplit::Domain domain = quadsplit::read_domain(std::string(QUADSPLIT_TEST_DATA) + "/e2e/square.poly");
+  MeshOptions o;
+  o.weights.ramp_start = 120.0;
+  o.weights.ramp_end = 90.0;
+  EXPECT_THROW(quadsplit::mesh(domain, o), quadsplit::InputError);
+  MeshOptions bad_smoother;
+  bad_smoother.smoother = static_cast<Smoother>(7);
+  EXPECT_THROW(quadsplit::mesh(domain, bad_smoother), quadsplit::InputError);
+}
+
 }  // namespace
 
 namespace quadsplit::detail {

@@ -99,6 +99,24 @@ TEST(SplitCost, AngleTermContinuousAtTheKinks) {
   }
 }
 
+TEST(SplitCost, AngleRampFromTheWeights) {
+  const double deg = std::numbers::pi / 180.0;
+  // The default ramp (90-120 degrees) is the fixed one.
+  const CostWeights defaults;
+  for (double a : {40.0, 50.0, 55.0, 70.0, 100.0})
+    EXPECT_DOUBLE_EQ(angle_term(a * deg, 50 * deg, 60 * deg, 60 * deg, defaults),
+                     angle_term(a * deg, 50 * deg, 60 * deg, 60 * deg));
+  // Ramp 60-90: an end of 75 degrees is half open, so a cut bisecting both
+  // ends costs 1 - z1 z2 = 1 - 0.5 * 1 = 0.5.
+  CostWeights w;
+  w.ramp_start = 60.0;
+  w.ramp_end = 90.0;
+  EXPECT_NEAR(angle_term(37.5 * deg, 37.5 * deg, 60 * deg, 60 * deg, w), 0.5, 1e-12);
+  EXPECT_NEAR(cut_allowance(75 * deg, 60 * deg, 90 * deg), 0.5, 1e-12);
+  // With the default ramp the same 75-degree end is too sharp to cut.
+  EXPECT_DOUBLE_EQ(angle_term(37.5 * deg, 37.5 * deg, 60 * deg, 60 * deg, defaults), 1.0);
+}
+
 TEST(SplitCost, StructurePenalty) {
   // delta = (valence + 1) - ideal.
   EXPECT_DOUBLE_EQ(structure_penalty(0, 3), 4.0);   // delta -2
