@@ -25,8 +25,12 @@ class HugePageArray {
   explicit HugePageArray(std::size_t n) : size_(n) {
     if (n == 0) return;
     constexpr std::size_t kHuge = std::size_t{2} << 20;
-    const std::size_t bytes = (n * sizeof(T) + kHuge - 1) / kHuge * kHuge;
-    void* p = std::aligned_alloc(bytes >= kHuge ? kHuge : alignof(T), bytes);
+    // Huge-page alignment only where a huge page is worth it; aligned_alloc
+    // needs the size to be a multiple of the alignment.
+    const std::size_t raw = n * sizeof(T);
+    const std::size_t align = raw >= kHuge ? kHuge : alignof(std::max_align_t);
+    const std::size_t bytes = (raw + align - 1) / align * align;
+    void* p = std::aligned_alloc(align, bytes);
     if (!p) throw std::bad_alloc();
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
     if (bytes >= kHuge) madvise(p, bytes, MADV_HUGEPAGE);  // a hint: failure only costs speed
