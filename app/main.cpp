@@ -1,5 +1,6 @@
 // quadsplit command-line tool:
-//   quadsplit mesh INPUT.poly|INPUT.json -o OUT [--size H] [--smooth N] [--threads N] [--report REPORT.json]
+//   quadsplit mesh INPUT.poly|INPUT.json -o OUT [--size H] [--smooth N] [--smoother laplace|angle|optimize]
+//                 [--no-cleanup] [--threads N] [--report REPORT.json]
 //   quadsplit INPUT -o OUT [...]    (the same: `mesh` is the default subcommand)
 //   quadsplit check MESH [--poly INPUT] [--report CHECK.json]
 // Exit codes: 0 success; 2 bad input or options; 1 meshing, output or other failure.
@@ -15,6 +16,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
@@ -46,6 +48,9 @@ struct MeshCommand {
   std::string abaqus_element;  ///< --abaqus-element; empty: CPS4
   bool picture_tags = false;      ///< --picture-tags
   bool picture_node_ids = false;  ///< --picture-node-ids
+  // Quality stages (issue 5): --smoother laplace|angle|optimize, --no-cleanup.
+  quadsplit::Smoother smoother = quadsplit::MeshOptions{}.smoother;
+  bool no_cleanup = false;
 };
 
 /// The output format: --format if given, else the extension's.
@@ -144,6 +149,14 @@ nlohmann::ordered_json make_report(const quadsplit::QuadMesh& mesh, const quadsp
   };
   report["histograms"] = {{"scaled_jacobian", histogram(quadsplit::scaled_jacobian_histogram(mesh))},
                           {"angle_deg", histogram(quadsplit::angle_histogram(mesh))}};
+  nlohmann::ordered_json stages = nlohmann::ordered_json::array();
+  for (const quadsplit::StageReport& st : mesh.stages)
+    stages.push_back({{"name", st.name},
+                      {"moves", st.moves},
+                      {"min_scaled_jacobian_before", st.min_sj_before},
+                      {"min_scaled_jacobian_after", st.min_sj_after},
+                      {"seconds", st.seconds}});
+  report["stages"] = stages;
   report["peak_memory_bytes"] = peak_memory_bytes();  // last key: measured after meshing and writing
   return report;
 }
@@ -160,6 +173,8 @@ void run_mesh(const MeshCommand& cmd) {
   quadsplit::MeshOptions options;
   options.smooth_sweeps = cmd.smooth;
   options.threads = cmd.threads;
+  options.smoother = cmd.smoother;
+  options.cleanup = !cmd.no_cleanup;
   const quadsplit::QuadMesh mesh = quadsplit::mesh(domain, options);
   timings.mesh = mesh.times.mesh;
   timings.smooth = mesh.times.smooth;
@@ -209,6 +224,14 @@ int main(int argc, char** argv) {
   mesh->add_option("--smooth", cmd.smooth, "smoothing sweeps, 0 for none")->capture_default_str();
   mesh->add_option("--threads", cmd.threads, "worker threads, 0 for every core")->capture_default_str();
   mesh->add_option("--report", cmd.report, "write a JSON report of sizes, times and quality");
+  const std::map<std::string, quadsplit::Smoother> smoothers{{"laplace", quadsplit::Smoother::laplace},
+                                                             {"angle", quadsplit::Smoother::angle},
+                                                             {"optimize", quadsplit::Smoother::optimize}};
+  mesh->add_option("--smoother", cmd.smoother,
+                   "laplace (SOR Laplacian, default), angle (angle-based) or optimize (worst-quality optimisation "
+                   "of every node); laplace and angle are followed by optimisation of the worst quads")
+      ->transform(CLI::CheckedTransformer(smoothers, CLI::ignore_case));
+  mesh->add_flag("--no-cleanup", cmd.no_cleanup, "skip the topological clean-up (edge swaps, diagonal collapses)");
 
   quadsplit::cli::CheckCommand check_cmd;
   CLI::App* check = quadsplit::cli::add_check_command(app, check_cmd);
