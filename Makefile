@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS  ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps test-deps build demo test bench sanitize clean
+.PHONY: all deps test-deps build demo test bench sanitize fuzz-build fuzz fuzz-ci stress clean
 
 all: build
 
@@ -31,6 +31,32 @@ sanitize: test-deps
 	cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DQUADSPLIT_SANITIZE=ON -DQUADSPLIT_BUILD_BENCH=OFF
 	cmake --build build-asan -j $(JOBS)
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp ctest --test-dir build-asan --output-on-failure -j $(JOBS)
+
+# libFuzzer targets (fuzz/, a separate clang build in build-fuzz): every target
+# for FUZZ_SECONDS (make fuzz) or FUZZ_CI_SECONDS (make fuzz-ci, bounded, in CI).
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 600
+FUZZ_CI_SECONDS ?= 45
+fuzz-build:
+	@scripts/install-deps.sh fuzz
+	CXX=clang++-14 cmake -S fuzz -B $(FUZZ_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+	cmake --build $(FUZZ_BUILD) -j $(JOBS)
+
+fuzz: fuzz-build
+	scripts/run-fuzz.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
+
+fuzz-ci: fuzz-build
+	scripts/run-fuzz.sh $(FUZZ_BUILD) $(FUZZ_CI_SECONDS)
+
+# The adversarial stress campaign (tests/stress): STRESS_COUNT domains or
+# STRESS_SECONDS, whichever ends first, on STRESS_THREADS threads; failures
+# are written to stress-failures/ as .poly files.
+STRESS_COUNT ?= 100000
+STRESS_SECONDS ?= 1800
+STRESS_THREADS ?= $(JOBS)
+stress: build
+	$(BUILD)/tests/stress/quadsplit_stress --count $(STRESS_COUNT) --seconds $(STRESS_SECONDS) \
+	  --threads $(STRESS_THREADS) --out stress-failures
 
 bench: build
 	$(BUILD)/bench/quadsplit_bench

@@ -40,6 +40,7 @@ struct MeshCommand {
   std::string report;  ///< empty: no report
   std::string format;          ///< --format; empty: from the extension
   std::string abaqus_element;  ///< --abaqus-element; empty: CPS4
+  std::size_t max_quads = quadsplit::MeshOptions{}.max_quads;  ///< --max-quads; 0: no limit
 };
 
 /// The output format: --format if given, else the extension's.
@@ -133,6 +134,7 @@ void run_mesh(const MeshCommand& cmd) {
   quadsplit::MeshOptions options;
   options.smooth_sweeps = cmd.smooth;
   options.threads = cmd.threads;
+  options.max_quads = cmd.max_quads;
   const quadsplit::QuadMesh mesh = quadsplit::mesh(domain, options);
   timings.mesh = mesh.times.mesh;
   timings.smooth = mesh.times.smooth;
@@ -176,6 +178,10 @@ int main(int argc, char** argv) {
   mesh->add_option("--smooth", cmd.smooth, "smoothing sweeps, 0 for none")->capture_default_str();
   mesh->add_option("--threads", cmd.threads, "worker threads, 0 for every core")->capture_default_str();
   mesh->add_option("--report", cmd.report, "write a JSON report of sizes, times and quality");
+  mesh->add_option("--max-quads", cmd.max_quads,
+                   "refuse (exit 2) a domain whose estimated quad count is above this, before meshing; 0 for no limit")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
 
   quadsplit::cli::CheckCommand check_cmd;
   CLI::App* check = quadsplit::cli::add_check_command(app, check_cmd);

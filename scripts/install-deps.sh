@@ -2,13 +2,16 @@
 # Install the Debian packages quadsplit needs, only those that are missing.
 #   install-deps.sh build   compilers, CMake and libraries
 #   install-deps.sh test    the above plus the real readers used by the tests
+#   install-deps.sh fuzz    the build packages plus clang and libFuzzer (make fuzz, make fuzz-ci)
 set -euo pipefail
 build_pkgs=(g++ cmake ninja-build pkg-config libgtest-dev libgmock-dev libbenchmark-dev libcairo2-dev
             libcli11-dev nlohmann-json3-dev)
+fuzz_pkgs=(clang-14 libclang-rt-14-dev)
 test_pkgs=(python3 python3-numpy python3-scipy python3-meshio python3-gmsh python3-vtk9 librsvg2-bin)
 want=("${build_pkgs[@]}")
 case "${1:-build}" in
   test) want+=("${test_pkgs[@]}") ;;
+  fuzz) want+=("${fuzz_pkgs[@]}") ;;
 esac
 missing=()
 for p in "${want[@]}"; do

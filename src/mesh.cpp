@@ -5,8 +5,11 @@
 #include <chrono>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "domain/prepare_domain.hpp"
+#include "domain/quad_estimate.hpp"
 #include "quadsplit/check.hpp"
 #include "quadsplit/errors.hpp"
 #include "smooth/laplacian_smoothing.hpp"
@@ -59,11 +62,27 @@ QuadMesh to_quad_mesh(const detail::WorkMesh& work, const detail::PreparedDomain
 }
 
 
+// Refuses, before any splitting, a domain that would need more quads than allowed.
+void check_quad_estimate(const detail::PreparedDomain& prep, const detail::WorkMesh& work, const MeshOptions& o) {
+  if (o.max_quads == 0) return;
+  const double estimate = detail::estimate_quad_count(prep, work);
+  if (!(estimate <= static_cast<double>(o.max_quads))) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.3g", estimate);
+    throw InputError("the mesh would have about " + std::string(text) + " quads, more than the limit of " +
+                         std::to_string(o.max_quads) +
+                         " (MeshOptions::max_quads, the CLI's --max-quads); raise the limit (0 = none) or use "
+                         "larger boundary edges / size sources",
+                     "options.max_quads");
+  }
+}
+
 // Meshes a domain whose coordinates are of moderate magnitude.
 QuadMesh mesh_scaled(const Domain& domain, const MeshOptions& options) {
   const auto t0 = Clock::now();
   detail::WorkMesh work;
   const detail::PreparedDomain prep = detail::prepare_domain(domain, work);
+  check_quad_estimate(prep, work, options);
   detail::split_all(prep.loops, work, options, prep.diagonal);
   const double mesh_s = seconds_since(t0);
   const auto t1 = Clock::now();

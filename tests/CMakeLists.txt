@@ -36,3 +36,8 @@ target_compile_definitions(test_json_domain PRIVATE QUADSPLIT_CLI="$<TARGET_FILE
 add_dependencies(test_json_domain quadsplit_cli)
 target_link_libraries(test_json_domain PRIVATE nlohmann_json::nlohmann_json)
 quadsplit_test(test_readme_example test_readme_example.cpp)
+quadsplit_test(test_resource_limits test_resource_limits.cpp)
+quadsplit_test(test_robustness_regressions test_robustness_regressions.cpp)
+add_test(NAME cli_determinism COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_determinism.py
+         $<TARGET_FILE:quadsplit_cli> ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR}/data/e2e)
+add_subdirectory(stress)

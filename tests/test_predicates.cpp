@@ -408,5 +408,142 @@ TEST(QuadClearance, ConcreteValues) {
   EXPECT_NEAR(distance_to_segment({-3, 4}, {0, 0}, {2, 0}), 5.0, 1e-15);
 }
 
+// ------------------------------------------- exhaustive degenerate configurations
+//
+// Every pair of segments with endpoints on a 4 x 4 integer grid (all the
+// collinear, overlapping, touching and crossing configurations such a grid
+// has), placed in five frames where rounded arithmetic goes wrong: tiny
+// (2^-600) and huge (2^600) scales, and the grid spaced one ulp apart at an
+// offset of 10^6, 2^40 and -3*2^50. The reference is independent of the
+// predicates: exact parametric intersection in integers.
+
+/// A frame maps grid point (i, j) to a double point exactly.
+struct Frame {
+  double ox, oy, step;
+  Point at(const IPt& p) const {
+    return {ox + static_cast<double>(p.x) * step, oy + static_cast<double>(p.y) * step};
+  }
+};
+
+std::vector<Frame> degenerate_frames() {
+  const double m = 1e6;
+  return {{0, 0, 1},
+          {0, 0, std::ldexp(1.0, -600)},
+          {0, 0, std::ldexp(1.0, 600)},
+          {m, -m, std::nextafter(m, 2 * m) - m},
+          {std::ldexp(1.0, 40), std::ldexp(1.0, 40), std::ldexp(1.0, 40 - 52)},
+          {-3 * std::ldexp(1.0, 50), std::ldexp(1.0, 50), 1.0}};
+}
+
+i128 cross(const IPt& o, const IPt& a, const IPt& b) {
+  return static_cast<i128>(a.x - o.x) * (b.y - o.y) - static_cast<i128>(a.y - o.y) * (b.x - o.x);
+}
+
+/// Closed segments [a,b] and [c,d] share a point: solve a + t(b-a) = c + u(d-c)
+/// exactly (t, u in [0, 1] as fractions), or compare projections if parallel.
+bool reference_intersect(const IPt& a, const IPt& b, const IPt& c, const IPt& d) {
+  const IPt r{b.x - a.x, b.y - a.y}, s{d.x - c.x, d.y - c.y}, q{c.x - a.x, c.y - a.y};
+  const i128 den = static_cast<i128>(r.x) * s.y - static_cast<i128>(r.y) * s.x;
+  const i128 tn = static_cast<i128>(q.x) * s.y - static_cast<i128>(q.y) * s.x;
+  const i128 un = static_cast<i128>(q.x) * r.y - static_cast<i128>(q.y) * r.x;
+  if (den != 0) {
+    const auto in01 = [&](i128 n) { return den > 0 ? (n >= 0 && n <= den) : (n <= 0 && n >= den); };
+    return in01(tn) && in01(un);
+  }
+  if (tn != 0) return false;  // parallel, on different lines
+  // Collinear (or degenerate): overlap of the projections on both axes.
+  const auto overlap = [](std::int64_t a0, std::int64_t a1, std::int64_t b0, std::int64_t b1) {
+    return std::max(std::min(a0, a1), std::min(b0, b1)) <= std::min(std::max(a0, a1), std::max(b0, b1));
+  };
+  return overlap(a.x, b.x, c.x, d.x) && overlap(a.y, b.y, c.y, d.y);
+}
+
+bool reference_on_segment(const IPt& p, const IPt& a, const IPt& b) {
+  return cross(a, b, p) == 0 && std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) &&
+         std::min(a.y, b.y) <= p.y && p.y <= std::max(a.y, b.y);
+}
+
+std::vector<IPt> grid_points(int n) {
+  std::vector<IPt> g;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) g.push_back({i, j});
+  return g;
+}
+
+TEST(Degenerate, OrientationOfEveryGridTriple) {
+  const std::vector<IPt> g = grid_points(4);
+  for (const Frame& f : degenerate_frames()) {
+    int mismatches = 0, collinear = 0;
+    for (const IPt& a : g)
+      for (const IPt& b : g)
+        for (const IPt& c : g) {
+          const int want = exact_orient(a, b, c);
+          collinear += want == 0;
+          if (orient2d(f.at(a), f.at(b), f.at(c)) != want) ++mismatches;
+        }
+    EXPECT_EQ(mismatches, 0) << "frame step " << f.step << " offset " << f.ox;
+    EXPECT_GE(collinear, 1000);  // the grid really is degenerate
+  }
+}
+
+TEST(Degenerate, SegmentIntersectionOfEveryGridPair) {
+  const std::vector<IPt> g = grid_points(4);
+  for (const Frame& f : degenerate_frames()) {
+    int mismatches = 0, touching = 0;
+    for (std::size_t i = 0; i < g.size(); ++i)
+      for (std::size_t j = i + 1; j < g.size(); ++j)
+        for (std::size_t k = 0; k < g.size(); ++k)
+          for (std::size_t l = k + 1; l < g.size(); ++l) {
+            const bool want = reference_intersect(g[i], g[j], g[k], g[l]);
+            const bool got = segments_intersect(f.at(g[i]), f.at(g[j]), f.at(g[k]), f.at(g[l]));
+            const bool swapped = segments_intersect(f.at(g[l]), f.at(g[k]), f.at(g[j]), f.at(g[i]));
+            if (got != want || swapped != want) ++mismatches;
+            touching += want && (cross(g[i], g[j], g[k]) == 0 || cross(g[i], g[j], g[l]) == 0);
+          }
+    EXPECT_EQ(mismatches, 0) << "frame step " << f.step << " offset " << f.ox;
+    EXPECT_GT(touching, 1000);
+  }
+}
+
+TEST(Degenerate, OnSegmentOfEveryGridPointAndSegment) {
+  const std::vector<IPt> g = grid_points(5);
+  for (const Frame& f : degenerate_frames()) {
+    int mismatches = 0;
+    for (const IPt& p : g)
+      for (std::size_t i = 0; i < g.size(); ++i)
+        for (std::size_t j = i + 1; j < g.size(); ++j)
+          if (on_segment(f.at(p), f.at(g[i]), f.at(g[j])) != reference_on_segment(p, g[i], g[j])) ++mismatches;
+    EXPECT_EQ(mismatches, 0) << "frame step " << f.step << " offset " << f.ox;
+  }
+}
+
+TEST(Degenerate, NearlyCollinearRunsOffByOneUlp) {
+  // Points of the line y = x/3 + 10^6 nudged by -1, 0, +1 ulp: the sign must
+  // follow the nudge even though the rounded determinant is pure noise.
+  const double m = 1e6;
+  for (int k = 1; k < 200; ++k) {
+    const Point a{0.1 * k, m + 0.1 * k / 3};
+    const Point b{0.1 * k + 7.5, m + (0.1 * k + 7.5) / 3};
+    for (int nudge : {-1, 0, 1}) {
+      // c on the line a-b only when exact: use the exact midpoint of a and b
+      // (representable when the halves are), then nudge its y by ulps.
+      Point c{0.5 * a.x + 0.5 * b.x, 0.5 * a.y + 0.5 * b.y};
+      const int base = orient2d(a, b, c);
+      if (nudge > 0) c.y = std::nextafter(c.y, 2 * m);
+      if (nudge < 0) c.y = std::nextafter(c.y, 0.0);
+      const int got = orient2d(a, b, c);
+      // Moving c up (down) can only move the sign up (down), by exactness.
+      if (nudge > 0) {
+        EXPECT_GE(got, base) << k;
+      }
+      if (nudge < 0) {
+        EXPECT_LE(got, base) << k;
+      }
+      EXPECT_EQ(orient2d(b, c, a), got);  // cyclic symmetry
+      EXPECT_EQ(orient2d(a, c, b), -got); // antisymmetry
+    }
+  }
+}
+
 }  // namespace
 }  // namespace quadsplit::detail

@@ -3,6 +3,7 @@
 /// The mesher's entry point: quadsplit::mesh(domain, options) -> QuadMesh.
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -30,6 +31,10 @@ struct MeshOptions {
   /// Worker threads, 0 = every core. The result never depends on it; the
   /// splitting is sequential today, so this is accepted and validated only.
   int threads = 0;
+  /// Refuse a domain whose estimated quad count (about area / mean boundary
+  /// edge length^2, plus what the size sources add) exceeds this, with an
+  /// InputError before any splitting; 0 = no limit. The CLI's --max-quads.
+  std::size_t max_quads = 50'000'000;
 };
 
 /// A mesh edge with the tag of the input edge it came from.

@@ -264,6 +264,85 @@ bool fan_from(const Walk& walk, const WorkMesh& work, int v, std::vector<Triangl
   return true;
 }
 
+// The triangulation of the walk (diagonals between its occurrences) whose
+// flattest triangle is as fat as possible, by dynamic programming over the
+// sub-chains i..j (O(n^3)). Greedy ear clipping can be left with a last
+// triangle flatter than rounding can split (nodes of two nearly collinear
+// hole sides across a tiny gap); this finds a better one whenever there is.
+// Triangles come leaves first, as triangles_to_quads needs.
+class FattestTriangulation {
+ public:
+  FattestTriangulation(const Walk& walk, const WorkMesh& work) : walk_(walk), work_(work), n_(static_cast<int>(walk.size())) {}
+
+  bool run(std::vector<Triangle>& tris, int& diagonals) {
+    tris.clear();
+    diagonals = 0;
+    const int n = n_;
+    std::vector<char> ok(static_cast<std::size_t>(n * n), 0);
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j) ok[i * n + j] = (j == i + 1 || (i == 0 && j == n - 1)) ? 1 : valid_diagonal(i, j);
+    best_.assign(static_cast<std::size_t>(n * n), -1.0);
+    apex_.assign(static_cast<std::size_t>(n * n), -1);
+    for (int len = 2; len < n; ++len)
+      for (int i = 0; i + len < n; ++i) {
+        const int j = i + len;
+        if (!ok[i * n + j]) continue;
+        for (int k = i + 1; k < j; ++k) {
+          if (!ok[i * n + k] || !ok[k * n + j]) continue;
+          const double left = k == i + 1 ? 1.0 : best_[i * n + k], right = k + 1 == j ? 1.0 : best_[k * n + j];
+          if (left < 0.0 || right < 0.0 || orient2d(at(i), at(k), at(j)) <= 0) continue;
+          const double value = std::min({left, right, shape(i, k, j)});
+          if (value > best_[i * n + j]) {
+            best_[i * n + j] = value;
+            apex_[i * n + j] = k;
+          }
+        }
+      }
+    if (apex_[n - 1] < 0) return false;
+    emit(0, n - 1, true, tris, diagonals);
+    return true;
+  }
+
+ private:
+  const Point& at(int i) const { return work_.pts[walk_[((i % n_) + n_) % n_]]; }
+
+  double shape(int a, int b, int c) const {
+    const Point &p = at(a), &q = at(b), &r = at(c);
+    const double longest = std::max({std::hypot(q.x - p.x, q.y - p.y), std::hypot(r.x - q.x, r.y - q.y),
+                                     std::hypot(p.x - r.x, p.y - r.y)});
+    return cross3(p, q, r) / (longest * longest);
+  }
+
+  bool valid_diagonal(int i, int j) const {
+    if (walk_[i] == walk_[j]) return false;
+    if (!in_wedge(at(i - 1), at(i), at(i + 1), at(j)) || !in_wedge(at(j - 1), at(j), at(j + 1), at(i))) return false;
+    for (int e = 0; e < n_; ++e) {
+      const int f = (e + 1) % n_;
+      const NodeId a = walk_[e], b = walk_[f];
+      if (a == walk_[i] || a == walk_[j] || b == walk_[i] || b == walk_[j]) continue;
+      if (segments_intersect(at(i), at(j), work_.pts[a], work_.pts[b])) return false;
+    }
+    return true;
+  }
+
+  // Emits the triangles of chain i..j; returns the id of diagonal i-j (-1 for a loop edge).
+  int emit(int i, int j, bool root, std::vector<Triangle>& tris, int& diagonals) const {
+    if (j == i + 1) return -1;
+    const int k = apex_[i * n_ + j];
+    const int left = emit(i, k, false, tris, diagonals);
+    const int right = emit(k, j, false, tris, diagonals);
+    const int self = root ? -1 : diagonals++;
+    tris.push_back({{walk_[i], walk_[k], walk_[j]}, {left, right, self}});
+    return self;
+  }
+
+  const Walk& walk_;
+  const WorkMesh& work_;
+  int n_;
+  std::vector<double> best_;
+  std::vector<int> apex_;
+};
+
 void roll_back(WorkMesh& work, std::size_t nodes, std::size_t quads) {
   work.pts.resize(nodes);
   work.spacing.resize(nodes);
@@ -282,6 +361,7 @@ bool quadrangulate_by_triangles(const Walk& walk, WorkMesh& work) {
   int diagonals = 0;
   // First with quads clear of slivers, then (valid but tight) without.
   for (const bool need_clearance : {true, false}) {
+    tris.clear();  // the first pass's ear triangles must not leak into the second
     if (EarClipper(walk, work).run(tris, diagonals) && triangles_to_quads(tris, diagonals, work, need_clearance))
       return true;
     roll_back(work, nodes, quads);
@@ -292,6 +372,13 @@ bool quadrangulate_by_triangles(const Walk& walk, WorkMesh& work) {
       roll_back(work, nodes, quads);
     }
   }
+  // Last resort for small loops: the triangulation with the fattest flattest triangle.
+  if (walk.size() <= 64)
+    for (const bool need_clearance : {true, false}) {
+      if (FattestTriangulation(walk, work).run(tris, diagonals) && triangles_to_quads(tris, diagonals, work, need_clearance))
+        return true;
+      roll_back(work, nodes, quads);
+    }
   return false;
 }
 

@@ -1,0 +1,44 @@
+// Regression tests for bugs the stress campaign (tests/stress) and the fuzz
+// targets (fuzz/) found: each input failed before its fix.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/work_mesh.hpp"
+#include "quadsplit/quadsplit.hpp"
+#include "split/triangle_fallback.hpp"
+
+namespace {
+
+const std::string kData = QUADSPLIT_TEST_DATA;
+
+// The triangle fallback tries ear clipping twice (with, then without the
+// sliver clearance); the second pass used to append its triangles to the
+// first pass's, so a loop that only the second pass can do always failed.
+TEST(Regression, FallbackSecondPassStartsFromScratch) {
+  // A channel 7.5e-9 wide between a hole and the boundary, closed by a split
+  // line: every quad is thinner than the clearance 4e-8.
+  const quadsplit::Point channel[] = {
+      {0.06318849487392536, -1.3955581225068476}, {0.054542740020679374, -1.4048899196429594},
+      {0.046616558240367589, -1.4134450454466996}, {0.2174701191411591, -1.2309373449858161},
+      {0.38832368004195056, -1.0484296445249326}, {0.55917724094274202, -0.86592194406404932},
+      {0.73003080184353353, -0.68341424360316594}, {0.72936397992954949, -0.68412653927847578},
+      {0.42475533744702837, -1.0095129262340123}, {0.12014669496450725, -1.334899313189549}};
+  quadsplit::detail::WorkMesh work;
+  quadsplit::detail::Walk walk;
+  for (const quadsplit::Point& p : channel) walk.push_back(work.add_node(p, 0.1, true, 2));
+  work.clearance = 4e-8;
+  ASSERT_TRUE(quadsplit::detail::quadrangulate_by_triangles(walk, work));
+  EXPECT_GT(work.quads.size(), 0u);
+}
+
+TEST(Regression, HoleNearlyTouchingTwoSidesMeshes) {
+  const std::string path = kData + "/regressions/touching_holes_gap_7e-9.poly";
+  const quadsplit::Domain domain = quadsplit::read_poly(path);
+  const quadsplit::QuadMesh mesh = quadsplit::mesh(domain);
+  EXPECT_TRUE(quadsplit::check_mesh(mesh, domain).ok());
+  EXPECT_GT(mesh.quads.size(), 100u);
+}
+
+}  // namespace
