@@ -42,3 +42,38 @@ TEST(Regression, HoleNearlyTouchingTwoSidesMeshes) {
 }
 
 }  // namespace
+
+namespace {
+
+// fuzz_mesh: a loop whose last node repeats its first is accepted by the
+// domain stage (the closing node is dropped), but check_mesh still wanted the
+// zero-length closing edge 0-0 in the mesh, so mesh() threw MeshingError.
+TEST(Regression, LoopClosedByRepeatingItsFirstNodeMeshes) {
+  quadsplit::Domain d;
+  d.loops.push_back({{{0, 0}, {1, 0}, {2, 0}, {2, 1}, {1, 1}, {0, 1}, {0, 0}}, {}});
+  EXPECT_EQ(quadsplit::boundary_edge_count(d), 6u);
+  const quadsplit::QuadMesh mesh = quadsplit::mesh(d);
+  EXPECT_EQ(mesh.quads.size(), 2u);
+  EXPECT_EQ(mesh.boundary_edges.size(), 6u);
+  EXPECT_TRUE(quadsplit::check_mesh(mesh, d).ok());
+  // An odd count stays an input error with the closing node repeated too.
+  d.loops[0].nodes.insert(d.loops[0].nodes.begin() + 1, {0.5, 0});
+  EXPECT_THROW(quadsplit::mesh(d), quadsplit::InputError);
+}
+
+}  // namespace
+
+namespace {
+
+// stress thin_channel: a split line between two tiny edges got a node count
+// from their spacing alone (17,715 on a loop of 8), and meshing the halves
+// took minutes; the count is now bounded by the loop's own nodes.
+TEST(Regression, ThinStripWithFineEndsMeshesQuickly) {
+  const std::string path = kData + "/regressions/strip_aspect_6000_offset.poly";
+  const quadsplit::Domain domain = quadsplit::read_poly(path);
+  const quadsplit::QuadMesh mesh = quadsplit::mesh(domain);
+  EXPECT_TRUE(quadsplit::check_mesh(mesh, domain).ok());
+  EXPECT_LT(mesh.quads.size(), 1000u);
+}
+
+}  // namespace

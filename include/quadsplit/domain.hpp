@@ -18,6 +18,7 @@ struct Point {
 /// A closed chain of boundary nodes. Edge k joins nodes[k] and nodes[(k+1) % n]
 /// and carries edge_tags[k]. Orientation is free: the mesher normalises it
 /// (outer boundaries counter-clockwise, holes clockwise) from the nesting.
+/// A last node equal to the first (the loop closed explicitly) is dropped.
 struct Loop {
   std::vector<Point> nodes;
   std::vector<int> edge_tags;  ///< one per edge; empty means all 0
@@ -55,7 +56,8 @@ struct Domain {
   std::map<int, std::string> tag_names;
 };
 
-/// Total number of boundary edges (all loops), the quantity that must be even.
+/// Total number of boundary edges (all loops; a repeated closing node is no
+/// edge), the quantity that must be even.
 std::size_t boundary_edge_count(const Domain& domain);
 
 }  // namespace quadsplit

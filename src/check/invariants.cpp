@@ -296,7 +296,9 @@ void check_loop_edges(const Domain& domain, const QuadMesh& mesh, const MeshFact
   for (std::size_t l = 0; l < domain.loops.size(); ++l) {
     const std::string where = "loop " + std::to_string(l);
     const auto matched = match_chain(mesh, facts, domain.loops[l].nodes, where, log);
-    for (std::size_t k = 0; k < matched.size(); ++k) {
+    const std::vector<Point>& nodes = domain.loops[l].nodes;
+    const bool closed_twice = nodes.size() > 1 && nodes.front() == nodes.back();  // closing node repeated: no edge
+    for (std::size_t k = 0; k + (closed_twice ? 1 : 0) < matched.size(); ++k) {
       const auto& a = matched[k];
       const auto& b = matched[(k + 1) % matched.size()];
       if (!a || !b) continue;

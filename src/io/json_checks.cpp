@@ -131,7 +131,7 @@ void check_edges(const std::vector<DiscreteChain>& chains, const DiscreteGraph& 
   for (std::size_t e = 0; e < g.edges.size(); ++e)
     grid.insert(static_cast<std::int32_t>(e), g.points[g.edges[e].first], g.points[g.edges[e].second]);
   for (std::size_t e = 0; e < g.edges.size(); ++e) {
-    const auto [ia, ib] = g.edges[e];
+    const int ia = g.edges[e].first, ib = g.edges[e].second;  // not a structured binding: clang 14 cannot capture one
     const Point &a = g.points[ia], &b = g.points[ib];
     grid.query(a, b, [&](std::int32_t f) {
       if (static_cast<std::size_t>(f) <= e) return;

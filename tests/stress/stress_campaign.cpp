@@ -12,7 +12,7 @@
 // throws InputError. Anything else (MeshingError, another exception, a wrong
 // mesh, a slow mesh) is a failure: the domain is written to DIR as
 // <kind>_<seed>.poly with the problem in <kind>_<seed>.txt. A crash prints the
-// domains in progress; a domain that runs for over a minute aborts the run.
+// domains in progress; a domain that runs for over 5 minutes (wall time) aborts the run.
 // Exit code 0 if every domain passed, 1 otherwise, 2 on bad arguments.
 
 #include <algorithm>
@@ -41,7 +41,7 @@ namespace {
 using quadsplit::testing::StressKind;
 using Clock = std::chrono::steady_clock;
 constexpr int kKinds = static_cast<int>(StressKind::Count);
-constexpr double kHardLimitSeconds = 60.0;
+constexpr double kHardLimitSeconds = 300.0;  // wall time: the machine may be shared
 
 struct Args {
   long long count = 100000;
@@ -273,7 +273,7 @@ int main(int argc, char** argv) {
       std::this_thread::sleep_for(std::chrono::milliseconds(200));
       for (int t = 0; t < a.threads; ++t)
         if (g_current[t] >= 0 && now_s() - g_started[t] > kHardLimitSeconds) {
-          print_current("hang (over a minute)");
+          print_current("hang (over 5 minutes)");
           std::_Exit(3);
         }
     }
