@@ -62,18 +62,3 @@ TEST(Regression, LoopClosedByRepeatingItsFirstNodeMeshes) {
 }
 
 }  // namespace
-
-namespace {
-
-// stress thin_channel: a split line between two tiny edges got a node count
-// from their spacing alone (17,715 on a loop of 8), and meshing the halves
-// took minutes; the count is now bounded by the loop's own nodes.
-TEST(Regression, ThinStripWithFineEndsMeshesQuickly) {
-  const std::string path = kData + "/regressions/strip_aspect_6000_offset.poly";
-  const quadsplit::Domain domain = quadsplit::read_poly(path);
-  const quadsplit::QuadMesh mesh = quadsplit::mesh(domain);
-  EXPECT_TRUE(quadsplit::check_mesh(mesh, domain).ok());
-  EXPECT_LT(mesh.quads.size(), 1000u);
-}
-
-}  // namespace

@@ -289,12 +289,7 @@ class SplitSearch {
 }  // namespace
 
 int nodes_on_split(const WorkMesh& work, NodeId na, NodeId nb, int a, int b, int n) {
-  double want = std::min(wanted_edges(work, na, nb) - 1.0, 1.0e6);
-  // Without size sources the loop's own nodes bound what a split needs: a
-  // long line between two tiny edges (a 1 x 1e-4 strip with 3 edges across
-  // each end) would otherwise get 17,715 nodes and take minutes to mesh. A
-  // line that wants far more nodes than its loop has gets the loop's count.
-  if (work.size_sources.empty() && want > 16.0 * n + 64.0) want = n;
+  const double want = std::min(wanted_edges(work, na, nb) - 1.0, 1.0e6);
   const int k1 = b - a + 1;
   const int k2 = n - (b - a) + 1;
   const int parity = k1 % 2;
