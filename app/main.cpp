@@ -51,6 +51,7 @@ struct MeshCommand {
   // Quality stages (issue 5): --smoother laplace|angle|optimize, --no-cleanup.
   quadsplit::Smoother smoother = quadsplit::MeshOptions{}.smoother;
   bool no_cleanup = false;
+  std::size_t max_quads = quadsplit::MeshOptions{}.max_quads;  ///< --max-quads; 0: no limit
 };
 
 /// The output format: --format if given, else the extension's.
@@ -175,6 +176,7 @@ void run_mesh(const MeshCommand& cmd) {
   options.threads = cmd.threads;
   options.smoother = cmd.smoother;
   options.cleanup = !cmd.no_cleanup;
+  options.max_quads = cmd.max_quads;
   const quadsplit::QuadMesh mesh = quadsplit::mesh(domain, options);
   timings.mesh = mesh.times.mesh;
   timings.smooth = mesh.times.smooth;
@@ -232,6 +234,10 @@ int main(int argc, char** argv) {
                    "of every node); laplace and angle are followed by optimisation of the worst quads")
       ->transform(CLI::CheckedTransformer(smoothers, CLI::ignore_case));
   mesh->add_flag("--no-cleanup", cmd.no_cleanup, "skip the topological clean-up (edge swaps, diagonal collapses)");
+  mesh->add_option("--max-quads", cmd.max_quads,
+                   "refuse (exit 2) a domain whose estimated quad count is above this, before meshing; 0 for no limit")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
 
   quadsplit::cli::CheckCommand check_cmd;
   CLI::App* check = quadsplit::cli::add_check_command(app, check_cmd);

@@ -53,6 +53,10 @@ struct MeshOptions {
   /// quads between two valence-3 nodes) where it lowers irregularity or raises
   /// the worst quality; never touches input nodes or edges.
   bool cleanup = true;
+  /// Refuse a domain whose estimated quad count (about area / mean boundary
+  /// edge length^2, plus what the size sources add) exceeds this, with an
+  /// InputError before any splitting; 0 = no limit. The CLI's --max-quads.
+  std::size_t max_quads = 50'000'000;
 };
 
 /// A mesh edge with the tag of the input edge it came from.
