@@ -168,6 +168,18 @@ TEST(CheckMesh, UnusedNode) {
   EXPECT_PROBLEM(check_mesh(mesh), "unused node");
 }
 
+// The node sort keys coordinates by their bits: -0 must still equal +0, and
+// negative coordinates must sort below positive ones.
+TEST(CheckMesh, DuplicateNodeCoordinatesAcrossSignedZero) {
+  QuadMesh mesh = grid_mesh(2, 2);
+  for (Point& p : mesh.nodes) p = {p.x - 1.0, p.y - 1.0};  // nodes (-1..1, -1..1), (0, 0) in the middle
+  const CheckReport valid = check_mesh(mesh);
+  EXPECT_TRUE(valid.ok()) << listing(valid);
+  mesh.nodes.push_back({-0.0, 0.0});
+  const CheckReport report = check_mesh(mesh);
+  EXPECT_PROBLEM(report, "duplicate node coordinates");
+}
+
 TEST(CheckMesh, DuplicateNodeCoordinates) {
   QuadMesh mesh = grid_mesh(1, 1);
   mesh.nodes.push_back(mesh.nodes[2]);

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdint>
+#include <cstring>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -162,8 +164,14 @@ void check_hanging_nodes(const QuadMesh& mesh, const EdgeTable& edges, ProblemLo
   for (const EdgeRecord& e : edges.edges()) {
     const Point& a = mesh.nodes[e.lo];
     const Point& b = mesh.nodes[e.hi];
+    const double x0 = std::min(a.x, b.x), x1 = std::max(a.x, b.x);
+    const double y0 = std::min(a.y, b.y), y1 = std::max(a.y, b.y);
     grid.for_each_near_segment(a, b, [&](std::int32_t i) {
-      if (i != e.lo && i != e.hi && on_segment(mesh.nodes[i], a, b)) {
+      const Point& p = mesh.nodes[i];
+      // on_segment's own box test first: most nodes the grid finds are
+      // outside the box, and then no exact orientation is needed.
+      const bool in_box = x0 <= p.x && p.x <= x1 && y0 <= p.y && p.y <= y1;
+      if (in_box && i != e.lo && i != e.hi && on_segment(p, a, b)) {
         log.add("hanging node", node_text(mesh, i) + " lies on " + edge_text(e.lo, e.hi));
       }
     });
@@ -182,15 +190,48 @@ void check_unused_nodes(const QuadMesh& mesh, ProblemLog& log) {
   }
 }
 
+/// A finite double as an unsigned key of the same order (-0 and +0 equal,
+/// as coordinate_less has them).
+std::uint64_t order_key(double v) {
+  std::uint64_t u;
+  const double w = v == 0.0 ? 0.0 : v;
+  std::memcpy(&u, &w, sizeof u);
+  return (u >> 63) != 0 ? ~u : u | (std::uint64_t{1} << 63);
+}
+
 std::vector<std::int32_t> nodes_sorted_by_coordinates(const QuadMesh& mesh) {
-  std::vector<std::int32_t> order;
-  order.reserve(mesh.nodes.size());
+  // The order of coordinate_less, by a stable LSD radix sort of (x, y) keys
+  // in 16-bit digits (y's first, then x's), skipping digits all keys share:
+  // linear, and no random access to the nodes while sorting.
+  struct Item {
+    std::uint64_t kx, ky;
+    std::int32_t node;
+  };
+  std::vector<Item> items, spare;
+  items.reserve(mesh.nodes.size());
   for (std::size_t i = 0; i < mesh.nodes.size(); ++i) {
-    if (finite(mesh.nodes[i])) order.push_back(static_cast<std::int32_t>(i));
+    const Point& p = mesh.nodes[i];
+    if (finite(p)) items.push_back({order_key(p.x), order_key(p.y), static_cast<std::int32_t>(i)});
   }
-  std::sort(order.begin(), order.end(), [&](std::int32_t i, std::int32_t j) {
-    return coordinate_less(mesh.nodes[i], mesh.nodes[j]);
-  });
+  spare.resize(items.size());
+  std::vector<std::uint32_t> count(std::size_t{1} << 16);
+  for (int pass = 0; pass < 8; ++pass) {
+    const int shift = 16 * (pass % 4);
+    auto digit = [&](const Item& it) { return static_cast<std::size_t>(((pass < 4 ? it.ky : it.kx) >> shift) & 0xffffu); };
+    std::fill(count.begin(), count.end(), 0u);
+    for (const Item& it : items) ++count[digit(it)];
+    if (!items.empty() && count[digit(items[0])] == items.size()) continue;  // one digit: order unchanged
+    std::uint32_t sum = 0;
+    for (std::uint32_t& c : count) {
+      const std::uint32_t here = c;
+      c = sum;
+      sum += here;
+    }
+    for (const Item& it : items) spare[count[digit(it)]++] = it;
+    items.swap(spare);
+  }
+  std::vector<std::int32_t> order(items.size());
+  for (std::size_t k = 0; k < items.size(); ++k) order[k] = items[k].node;
   return order;
 }
 
