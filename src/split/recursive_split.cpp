@@ -36,7 +36,7 @@ struct Pending {
 // Nodes of the line from a to b, in order from a.
 std::vector<NodeId> place_line_nodes(WorkMesh& work, NodeId a, NodeId b, int m) {
   const Point pa = work.pts[a], pb = work.pts[b];
-  std::vector<double> fractions, sizes;
+  static thread_local std::vector<double> fractions, sizes;  // reused: one line at a time per thread
   line_node_fractions(work, a, b, m + 1, fractions, sizes);
   std::vector<NodeId> line;
   line.reserve(m);

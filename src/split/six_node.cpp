@@ -1,5 +1,7 @@
 #include "split/six_node.hpp"
 
+#include <cmath>
+
 #include "geometry/convex_quad.hpp"
 #include "quadsplit/quality.hpp"
 
@@ -22,9 +24,12 @@ Point mix(std::initializer_list<std::pair<double, Point>> terms) {
 // Scores a candidate patch: empty if a quad is not strictly convex or is a
 // sliver. The patch's vectors are built only for a valid candidate (this
 // runs for every 6-node loop and every 6-node half a split search tries).
+// A patch whose minimum is not above `beat` (the best one so far) is dropped
+// unbuilt: keep_best would not take it.
 template <std::size_t E, std::size_t Q>
 std::optional<SixNodePatch> evaluate(const std::array<Point, 6>& p, const std::array<Point, E>& extra,
-                                     const std::array<std::array<int, 4>, Q>& quads, double clearance) {
+                                     const std::array<std::array<int, 4>, Q>& quads, double clearance,
+                                     double beat) {
   auto at = [&](int i) -> const Point& { return i < 6 ? p[i] : extra[i - 6]; };
   double worst = 2.0;
   for (const auto& q : quads) {
@@ -33,8 +38,12 @@ std::optional<SixNodePatch> evaluate(const std::array<Point, 6>& p, const std::a
       return std::nullopt;
     worst = std::min(worst, scaled_jacobian({at(q[0]), at(q[1]), at(q[2]), at(q[3])}));
   }
+  if (!(worst > beat)) return std::nullopt;
   return SixNodePatch{std::vector<Point>(extra.begin(), extra.end()), Quads(quads.begin(), quads.end()), worst};
 }
+
+// The minimum a candidate must exceed to replace `best`.
+double to_beat(const std::optional<SixNodePatch>& best) { return best ? best->min_quality : -INFINITY; }
 
 // The same for a patch of any size (the composed 4-1-1 patch).
 std::optional<SixNodePatch> evaluate(const std::array<Point, 6>& p, std::vector<Point> extra, Quads quads,
@@ -68,28 +77,31 @@ SixNodePatch unrotate(SixNodePatch patch, int r) {
   return patch;
 }
 
-std::optional<SixNodePatch> one_cut(const std::array<Point, 6>& p, double eps) {
-  return evaluate(p, std::array<Point, 0>{}, std::array<std::array<int, 4>, 2>{{{0, 1, 2, 3}, {3, 4, 5, 0}}}, eps);
+std::optional<SixNodePatch> one_cut(const std::array<Point, 6>& p, double eps, double beat) {
+  return evaluate(p, std::array<Point, 0>{}, std::array<std::array<int, 4>, 2>{{{0, 1, 2, 3}, {3, 4, 5, 0}}}, eps,
+                  beat);
 }
 
-std::optional<SixNodePatch> centre_node(const std::array<Point, 6>& p, double eps) {
+std::optional<SixNodePatch> centre_node(const std::array<Point, 6>& p, double eps, double beat) {
   std::optional<SixNodePatch> best;
   const Point spokes = mix({{1.0 / 3, p[0]}, {1.0 / 3, p[2]}, {1.0 / 3, p[4]}});
   Point mean{0, 0};
   for (const Point& q : p) mean = mix({{1.0, mean}, {1.0 / 6, q}});
   for (const Point& c : {spokes, mean, mix({{0.5, spokes}, {0.5, mean}})})
     keep_best(best, evaluate(p, std::array<Point, 1>{c},
-                             std::array<std::array<int, 4>, 3>{{{0, 1, 2, 6}, {2, 3, 4, 6}, {4, 5, 0, 6}}}, eps));
+                             std::array<std::array<int, 4>, 3>{{{0, 1, 2, 6}, {2, 3, 4, 6}, {4, 5, 0, 6}}}, eps,
+                             best ? best->min_quality : beat));
   return best;
 }
 
 // Nodes 0-1-2-3 form the long side; interior nodes a (above 1) and b (above
 // 2) at their harmonic positions (a = mean of 1, 5, b; b = mean of 2, 4, a).
-std::optional<SixNodePatch> two_nodes(const std::array<Point, 6>& p, double eps) {
+std::optional<SixNodePatch> two_nodes(const std::array<Point, 6>& p, double eps, double beat) {
   const Point a = mix({{3.0 / 8, p[1]}, {3.0 / 8, p[5]}, {1.0 / 8, p[2]}, {1.0 / 8, p[4]}});
   const Point b = mix({{3.0 / 8, p[2]}, {3.0 / 8, p[4]}, {1.0 / 8, p[1]}, {1.0 / 8, p[5]}});
   return evaluate(p, std::array<Point, 2>{a, b},
-                  std::array<std::array<int, 4>, 4>{{{0, 1, 6, 5}, {1, 2, 7, 6}, {2, 3, 4, 7}, {6, 7, 4, 5}}}, eps);
+                  std::array<std::array<int, 4>, 4>{{{0, 1, 6, 5}, {1, 2, 7, 6}, {2, 3, 4, 7}, {6, 7, 4, 5}}}, eps,
+                  beat);
 }
 
 // A cut from node 5 to node 2 with two nodes on it, each half a 6-node loop
@@ -103,12 +115,12 @@ std::optional<SixNodePatch> best_simple(const std::array<Point, 6>& p, double ep
   for (int r = 0; r < 6; ++r) {
     const auto q = rotated(p, r);
     if (r < 3)
-      if (auto c = one_cut(q, eps)) keep_best(best, unrotate(*c, r));
+      if (auto c = one_cut(q, eps, to_beat(best))) keep_best(best, unrotate(*c, r));
     if (done()) return best;
     if (r < 2)
-      if (auto c = centre_node(q, eps)) keep_best(best, unrotate(*c, r));
+      if (auto c = centre_node(q, eps, to_beat(best))) keep_best(best, unrotate(*c, r));
     if (done()) return best;
-    if (auto c = two_nodes(q, eps)) keep_best(best, unrotate(*c, r));
+    if (auto c = two_nodes(q, eps, to_beat(best))) keep_best(best, unrotate(*c, r));
     if (done()) return best;
   }
   return best;

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <queue>
+#include <cstdint>
 
 #include "geometry/convex_quad.hpp"
 #include "core/line_nodes.hpp"
@@ -72,19 +72,23 @@ double wrap_positive(double t) {
 }
 
 // Per-occurrence geometry of a walk, for O(1) cost evaluation of any pair.
+// One instance per thread is reused by every search (find_split is not
+// re-entrant), so a search allocates nothing once the buffers have grown.
 struct WalkGeometry {
   std::vector<Point> p;
   std::vector<double> dir_next;  // angle of the edge to the next node
   std::vector<double> theta;     // interior angle (0, 2pi]
   std::vector<double> prefix;    // prefix sums of shoelace terms (relative to p[0])
+  std::vector<double> penalty;   // structure_penalty of the occurrence's node
   double area2 = 0.0;            // twice the area
 
-  WalkGeometry(const Walk& walk, const WorkMesh& work) {
+  void assign(const Walk& walk, const WorkMesh& work) {
     const std::size_t n = walk.size();
     p.resize(n);
     for (std::size_t k = 0; k < n; ++k) p[k] = work.pts[walk[k]];
     dir_next.resize(n);
     theta.resize(n);
+    penalty.resize(n);
     prefix.assign(n + 1, 0.0);
     const Point o = p[0];
     for (std::size_t k = 0; k < n; ++k) {
@@ -96,6 +100,7 @@ struct WalkGeometry {
       while (t > kTwoPi) t -= kTwoPi;
       theta[k] = t;
       prefix[k + 1] = prefix[k] + ((p[k].x - o.x) * (b.y - o.y) - (p[k].y - o.y) * (b.x - o.x));
+      penalty[k] = structure_penalty(work.valence[walk[k]], work.ideal_valence[walk[k]]);
     }
     area2 = prefix[n];
   }
@@ -107,16 +112,70 @@ struct WalkGeometry {
   }
 };
 
+WalkGeometry& thread_geometry(const Walk& walk, const WorkMesh& work) {
+  static thread_local WalkGeometry g;
+  g.assign(walk, work);
+  return g;
+}
+
 struct Scored {
   double cost;
   int a, b;
   bool operator<(const Scored& o) const { return cost < o.cost || (cost == o.cost && (a < o.a || (a == o.a && b < o.b))); }
 };
 
+// Costs of the pairs one fast search has scored: the descents from
+// different seeds meet and step back over the same pairs. A finite cost is
+// exact; infinity under bound B means invalid or worse than B, which also
+// holds under any lower bound. Open addressing with a generation stamp, so
+// a search clears nothing; a pair that finds no slot is simply rescored.
+class CostMemo {
+ public:
+  void start() {
+    if (slots_.empty()) slots_.resize(kSlots);
+    if (++generation_ == 0) {  // wrapped: old stamps could look current
+      for (Slot& s : slots_) s.generation = 0;
+      generation_ = 1;
+    }
+  }
+
+  template <class Score>
+  double cost(int a, int b, double bound, Score score) {
+    std::size_t h = (static_cast<std::size_t>(a) * 0x9E3779B1u + static_cast<std::size_t>(b) * 0x85EBCA77u) >> 7;
+    Slot* free_slot = nullptr;
+    for (int probe = 0; probe < kProbes; ++probe, ++h) {
+      Slot& s = slots_[h & (kSlots - 1)];
+      if (s.generation != generation_) {
+        free_slot = &s;
+        break;
+      }
+      if (s.a == a && s.b == b) {
+        if (std::isfinite(s.value) || bound <= s.bound) return s.value;
+        free_slot = &s;
+        break;
+      }
+    }
+    const double value = score();
+    if (free_slot) *free_slot = Slot{generation_, a, b, value, bound};
+    return value;
+  }
+
+ private:
+  static constexpr std::size_t kSlots = 4096;
+  static constexpr int kProbes = 8;
+  struct Slot {
+    std::uint32_t generation = 0;
+    int a = 0, b = 0;
+    double value = 0.0, bound = 0.0;
+  };
+  std::vector<Slot> slots_;
+  std::uint32_t generation_ = 0;
+};
+
 class SplitSearch {
  public:
   SplitSearch(const Walk& walk, const WorkMesh& work, const CostWeights& w, double diagonal)
-      : walk_(walk), work_(work), w_(w), diagonal_(diagonal), g_(walk, work), n_(static_cast<int>(walk.size())) {}
+      : walk_(walk), work_(work), w_(w), diagonal_(diagonal), g_(thread_geometry(walk, work)), n_(static_cast<int>(walk.size())) {}
 
   std::optional<SplitChoice> run(SplitSearchMode mode) {
     if (mode == SplitSearchMode::Exhaustive) stride_cap_ = 1 << 30;
@@ -152,23 +211,27 @@ class SplitSearch {
  private:
   // Cost of joining occurrences a < b, or infinity when the line cannot
   // leave both ends into the region (by the rounded angles; exact tests
-  // come in validate) or when its cheap terms alone reach `bound`.
+  // come in validate) or when its cheap terms alone exceed `bound` (so a
+  // pair of cost equal to the bound is always scored in full: the callers
+  // break ties by the pair, whatever order they score pairs in).
   double cost(int a, int b, double bound) const {
     if (walk_[a] == walk_[b]) return INFINITY;
     if (!allow_corner_cuts_ && (b - a == 2 || n_ - (b - a) == 2)) return INFINITY;
     const double a1 = g_.half_area2(a, b);
     const double a2 = g_.area2 - a1;
     if (!(a1 > 0.0) || !(a2 > 0.0)) return INFINITY;
+    const double area = w_.area * area_balance_term(a1, a2);
+    const double structure = w_.structure * ((g_.penalty[a] + g_.penalty[b]) / 200.0);  // = structure_term
+    // Rounded sums are monotone, so f below is at least area + structure.
+    if (area + structure > bound) return INFINITY;
     const Point& pa = g_.p[a];
     const Point& pb = g_.p[b];
     const double dx = pb.x - pa.x, dy = pb.y - pa.y;
     const double len = std::sqrt(dx * dx + dy * dy);  // hypot's overflow guard is slow and not needed here
     if (std::min(a1, a2) < 2.0 * min_half_area_ * len * len) return INFINITY;  // a1, a2 are doubled areas
     const NodeId na = walk_[a], nb = walk_[b];
-    double f = w_.area * area_balance_term(a1, a2) + w_.length * length_term(len, diagonal_) +
-               w_.structure * structure_term(work_.valence[na], work_.ideal_valence[na], work_.valence[nb],
-                                             work_.ideal_valence[nb]);
-    if (f >= bound) return INFINITY;  // the angle term only adds
+    double f = area + w_.length * length_term(len, diagonal_) + structure;
+    if (f > bound) return INFINITY;  // the angle term only adds
     const double d = fast_atan2(dy, dx);
     // The cut must leave both ends into the region, clear of the edges
     // there (a near-zero angle means it runs along the boundary).
@@ -188,28 +251,47 @@ class SplitSearch {
   // The best `keep` pairs (all of them if keep > 2^20) with ends on every
   // stride-th node (and every node close to the first end).
   std::vector<Scored> best_candidates(std::size_t keep, int stride) const {
-    std::priority_queue<Scored> heap;  // max-heap of the best `keep`
+    // Max-heap of the best `keep` (the std::priority_queue operations on a
+    // buffer reused across searches).
+    static thread_local std::vector<Scored> heap;
+    heap.clear();
     std::vector<Scored> all;
+    const bool limited = keep <= (std::size_t{1} << 20);
+    auto score = [&](int a, int b) {
+      const bool bounded = limited && heap.size() == keep;
+      const double c = cost(a, b, bounded ? heap.front().cost : INFINITY);
+      if (!std::isfinite(c)) return;
+      const Scored s{c, a, b};
+      if (!limited) {
+        all.push_back(s);
+      } else if (heap.size() < keep) {
+        heap.push_back(s);
+        std::push_heap(heap.begin(), heap.end());
+      } else if (s < heap.front()) {
+        std::pop_heap(heap.begin(), heap.end());
+        heap.back() = s;
+        std::push_heap(heap.begin(), heap.end());
+      }
+    };
+    // With a limit, the pairs that halve the walk (the usual best lines) go
+    // first, so the bound prunes the rest early. The best `keep` do not
+    // depend on the order: pairs are totally ordered and cost() scores a
+    // pair in full unless it is worse than the bound.
+    const int half = limited && stride == 1 && n_ >= 8 ? n_ / 2 : 0;
+    for (int a = 0; a + half < n_ && half > 0; ++a)
+      if (!(a == 0 && a + half == n_ - 1)) score(a, a + half);
     for (int a = 0; a < n_; a += stride) {
       for (int b = a + 2; b < n_; b += (b - a < 2 * stride ? 1 : stride)) {
         if (a == 0 && b == n_ - 1) continue;
-        const bool bounded = keep <= (std::size_t{1} << 20) && heap.size() == keep;
-        const double c = cost(a, b, bounded ? heap.top().cost : INFINITY);
-        if (!std::isfinite(c)) continue;
-        const Scored s{c, a, b};
-        if (keep > (std::size_t{1} << 20)) {
-          all.push_back(s);
-        } else if (heap.size() < keep) {
-          heap.push(s);
-        } else if (s < heap.top()) {
-          heap.pop();
-          heap.push(s);
-        }
+        if (b - a == half) continue;  // scored first
+        score(a, b);
       }
     }
+    all.reserve(all.size() + heap.size());
     while (!heap.empty()) {
-      all.push_back(heap.top());
-      heap.pop();
+      std::pop_heap(heap.begin(), heap.end());
+      all.push_back(heap.back());
+      heap.pop_back();
     }
     return all;
   }
@@ -233,6 +315,8 @@ class SplitSearch {
     // scores, so a duplicate is found next to where it would go).
     std::vector<Scored> top;
     top.reserve(keep + 1);
+    static thread_local CostMemo memo;
+    memo.start();
     auto see = [&](const Scored& t) {
       if (top.size() == keep && !(t < top.back())) return;
       const auto at = std::lower_bound(top.begin(), top.end(), t);
@@ -251,7 +335,10 @@ class SplitSearch {
           for (const auto& mv : kMoves) {
             int a = here.a + mv[0] * h, b = here.b + mv[1] * h;
             if (!normalize(a, b)) continue;
-            const double c = cost(a, b, INFINITY);
+            // A pair worse than both the current best and the last kept one
+            // changes nothing, so its cost need not be finished.
+            const double bound = top.size() == keep ? std::max(best.cost, top.back().cost) : INFINITY;
+            const double c = memo.cost(a, b, bound, [&] { return cost(a, b, bound); });
             if (!std::isfinite(c)) continue;
             const Scored t{c, a, b};
             see(t);
@@ -271,6 +358,14 @@ class SplitSearch {
     const NodeId na = walk_[a], nb = walk_[b];
     const double clearance = std::max(kMinClearance * std::hypot(pb.x - pa.x, pb.y - pa.y), work_.clearance);
     bool ok = true;
+    // An edge with both ends beyond the line's box widened by twice the
+    // clearance (plus far more than the rounding of the distances) on one
+    // side can neither cross it nor come within the clearance.
+    const double margin =
+        2.0 * clearance + 1e-9 * (std::max({std::fabs(pa.x), std::fabs(pa.y), std::fabs(pb.x), std::fabs(pb.y)}) +
+                                  std::fabs(pb.x - pa.x) + std::fabs(pb.y - pa.y));
+    const double box_x0 = std::min(pa.x, pb.x) - margin, box_x1 = std::max(pa.x, pb.x) + margin;
+    const double box_y0 = std::min(pa.y, pb.y) - margin, box_y1 = std::max(pa.y, pb.y) + margin;
     auto test_edge = [&](int k) {
       const int l = (k + 1) % n_;
       if (k == a || l == a || k == b || l == b) return;
@@ -289,6 +384,11 @@ class SplitSearch {
         if (orient2d(s, m, o) == 0 && dot > 0.0) ok = false;
         return;
       }
+      const Point& pk = g_.p[k];
+      const Point& pl = g_.p[l];
+      if ((pk.x < box_x0 && pl.x < box_x0) || (pk.x > box_x1 && pl.x > box_x1) || (pk.y < box_y0 && pl.y < box_y0) ||
+          (pk.y > box_y1 && pl.y > box_y1))
+        return;
       if (segments_intersect(pa, pb, g_.p[k], g_.p[l]) || distance_to_segment(g_.p[k], pa, pb) < clearance ||
           distance_to_segment(g_.p[l], pa, pb) < clearance)
         ok = false;
@@ -349,7 +449,7 @@ class SplitSearch {
   const WorkMesh& work_;
   const CostWeights& w_;
   double diagonal_;
-  WalkGeometry g_;
+  const WalkGeometry& g_;
   int n_;
   std::optional<SegmentGrid> grid_;
   int stride_cap_ = kFullSearch;
