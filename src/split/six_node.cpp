@@ -37,8 +37,8 @@ std::optional<SixNodePatch> evaluate(const std::array<Point, 6>& p, const std::a
         quad_clearance(at(q[0]), at(q[1]), at(q[2]), at(q[3])) <= clearance)
       return std::nullopt;
     worst = std::min(worst, scaled_jacobian({at(q[0]), at(q[1]), at(q[2]), at(q[3])}));
+    if (!(worst > beat)) return std::nullopt;  // dropped whatever the other quads are
   }
-  if (!(worst > beat)) return std::nullopt;
   return SixNodePatch{std::vector<Point>(extra.begin(), extra.end()), Quads(quads.begin(), quads.end()), worst};
 }
 
