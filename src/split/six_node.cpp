@@ -31,14 +31,17 @@ std::optional<SixNodePatch> evaluate(const std::array<Point, 6>& p, const std::a
                                      const std::array<std::array<int, 4>, Q>& quads, double clearance,
                                      double beat) {
   auto at = [&](int i) -> const Point& { return i < 6 ? p[i] : extra[i - 6]; };
+  // The patch is dropped if any quad fails any test, so the cheap tests go
+  // first: convexity, then quality against `beat`, then the clearance.
+  for (const auto& q : quads)
+    if (!strictly_convex(at(q[0]), at(q[1]), at(q[2]), at(q[3]))) return std::nullopt;
   double worst = 2.0;
   for (const auto& q : quads) {
-    if (!strictly_convex(at(q[0]), at(q[1]), at(q[2]), at(q[3])) ||
-        quad_clearance(at(q[0]), at(q[1]), at(q[2]), at(q[3])) <= clearance)
-      return std::nullopt;
     worst = std::min(worst, scaled_jacobian({at(q[0]), at(q[1]), at(q[2]), at(q[3])}));
-    if (!(worst > beat)) return std::nullopt;  // dropped whatever the other quads are
+    if (!(worst > beat)) return std::nullopt;
   }
+  for (const auto& q : quads)
+    if (quad_clearance(at(q[0]), at(q[1]), at(q[2]), at(q[3])) <= clearance) return std::nullopt;
   return SixNodePatch{std::vector<Point>(extra.begin(), extra.end()), Quads(quads.begin(), quads.end()), worst};
 }
 

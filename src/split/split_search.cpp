@@ -429,8 +429,8 @@ class SplitSearch {
     }
     if (size == 4)
       return strictly_convex(pts[0], pts[1], pts[2], pts[3]) &&
-             quad_clearance(pts[0], pts[1], pts[2], pts[3]) > work_.clearance &&
-             scaled_jacobian({pts[0], pts[1], pts[2], pts[3]}) > min_half_quality_;
+             scaled_jacobian({pts[0], pts[1], pts[2], pts[3]}) > min_half_quality_ &&
+             quad_clearance(pts[0], pts[1], pts[2], pts[3]) > work_.clearance;
     return six_node_loop_resolvable(pts, work_.clearance, min_half_quality_);
   }
 
