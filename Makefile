@@ -49,7 +49,7 @@ fuzz: fuzz-build
 	scripts/run-fuzz.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
 
 fuzz-ci: fuzz-build
-	scripts/run-fuzz.sh $(FUZZ_BUILD) $(FUZZ_CI_SECONDS)
+	FUZZ_SEED=1 scripts/run-fuzz.sh $(FUZZ_BUILD) $(FUZZ_CI_SECONDS)
 
 # The adversarial stress campaign (tests/stress): STRESS_COUNT domains or
 # STRESS_SECONDS, whichever ends first, on STRESS_THREADS threads; failures

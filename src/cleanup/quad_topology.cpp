@@ -83,12 +83,16 @@ void QuadTopology::undo_to(std::size_t m) {
   while (log_.size() > m) {
     const Entry e = log_.back();
     log_.pop_back();
+    if (e.what == What::point) {  // x, y are coordinates, not an index: never convert them
+      work.pts[e.index] = {e.x, e.y};
+      continue;
+    }
     const auto old = static_cast<std::int32_t>(e.x);
     switch (e.what) {
       case What::corner: work.quads[e.index][e.k] = old; break;
       case What::twin: twin[e.index] = old; break;
       case What::dead: dead[e.index] = static_cast<std::uint8_t>(old); break;
-      case What::point: work.pts[e.index] = {e.x, e.y}; break;
+      case What::point: break;  // handled above
       case What::valence: valence[e.index] = old; break;
       case What::node_corner: corner[e.index] = old; break;
     }
