@@ -4,9 +4,13 @@
 // hunts for valid inputs the mesher gives up on). Any other exception, a mesh
 // that fails check_mesh, or a sanitizer report is a crash.
 
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "quadsplit/quadsplit.hpp"
 
@@ -45,6 +49,23 @@ inline void mesh_or_refuse(const Domain& d, int smooth_sweeps = 3) {
     static const bool strict = std::getenv("QUADSPLIT_FUZZ_STRICT") != nullptr;
     if (strict) crash("MeshingError", e.what());
   }
+}
+
+/// The reader targets: parse the bytes as text with `read(in, name, warnings)`;
+/// a refused file ends the input, a read domain goes to mesh_or_refuse.
+template <class Read>
+int read_then_mesh(const std::uint8_t* data, std::size_t size, Read read) {
+  if (size > 20000) return 0;
+  std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
+  std::vector<std::string> warnings;
+  Domain domain;
+  try {
+    domain = read(in, &warnings);
+  } catch (const InputError&) {
+    return 0;
+  }
+  mesh_or_refuse(domain);
+  return 0;
 }
 
 }  // namespace quadsplit::fuzz

@@ -1,22 +1,11 @@
 // libFuzzer target: the .poly reader on arbitrary text, then mesh() on what it reads.
 // Only InputError may come out (see fuzz_outcome.hpp).
 #include <cstdint>
-#include <sstream>
-#include <string>
 
 #include "fuzz_outcome.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  if (size > 20000) return 0;
-  const std::string text(reinterpret_cast<const char*>(data), size);
-  std::istringstream in(text);
-  std::vector<std::string> warnings;
-  quadsplit::Domain domain;
-  try {
-    domain = quadsplit::read_poly(in, "fuzz.poly", {}, &warnings);
-  } catch (const quadsplit::InputError&) {
-    return 0;
-  }
-  quadsplit::fuzz::mesh_or_refuse(domain);
-  return 0;
+  return quadsplit::fuzz::read_then_mesh(data, size, [](std::istream& in, std::vector<std::string>* warnings) {
+    return quadsplit::read_poly(in, "fuzz.poly", {}, warnings);
+  });
 }
