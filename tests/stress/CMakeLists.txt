@@ -5,12 +5,16 @@ target_include_directories(quadsplit_stress PRIVATE ${PROJECT_SOURCE_DIR}/src ${
 # 2400 small domains (scale 0.3) on both cores; 600 under the sanitizers. The
 # touching_holes kind is left out: holes 1e-9 apart at offsets of 1e2..1e6
 # still fail sometimes (MeshingError; see docs/robustness.md, known failures).
+# Sanitizer builds run 3-6x slower, so their time bounds are scaled by 8.
 if(QUADSPLIT_SANITIZE)
   set(stress_sample_count 600)
+  set(stress_time_scale 8)
 else()
   set(stress_sample_count 2400)
+  set(stress_time_scale 1)
 endif()
 add_test(NAME stress_sample
          COMMAND quadsplit_stress --count ${stress_sample_count} --scale 0.3 --threads 2 --skip touching_holes
+                 --time-scale ${stress_time_scale}
                  --out ${CMAKE_CURRENT_BINARY_DIR}/stress-failures)
 set_tests_properties(stress_sample PROPERTIES PROCESSORS 2 TIMEOUT 300)

@@ -76,8 +76,13 @@ std::size_t input_nodes(const quadsplit::Domain& d) {
   return n;
 }
 
+/// Multiplies every time bound: sanitizer builds run several times slower (--time-scale).
+double g_time_scale = 1.0;
+
 /// Generous per-domain bound in CPU seconds: 0.5 s plus 200 microseconds per input node and per quad.
-double time_bound(std::size_t nodes, std::size_t quads) { return 0.5 + 2e-4 * static_cast<double>(nodes + quads); }
+double time_bound(std::size_t nodes, std::size_t quads) {
+  return g_time_scale * (0.5 + 2e-4 * static_cast<double>(nodes + quads));
+}
 
 /// CPU seconds of the calling thread (the machine may be shared: wall time is not the mesher's).
 double thread_cpu_seconds() {
@@ -164,6 +169,7 @@ int parse(int argc, char** argv, Args& a) {
     else if (k == "--first") a.first = std::stoll(v);
     else if (k == "--out") a.out = v;
     else if (k == "--seed") a.seed = std::stoll(v);
+    else if (k == "--time-scale") g_time_scale = std::stod(v);
     else if (k == "--skip") {
       int found = -1;
       for (int j = 0; j < kKinds; ++j)
@@ -177,7 +183,7 @@ int parse(int argc, char** argv, Args& a) {
       if (a.kind < 0) return 2;
     } else return 2;
   }
-  if (a.threads < 1 || a.threads > kMaxThreads || a.count < 0 || !(a.scale > 0)) return 2;
+  if (a.threads < 1 || a.threads > kMaxThreads || a.count < 0 || !(a.scale > 0) || !(g_time_scale > 0)) return 2;
   return 0;
 }
 
@@ -188,7 +194,7 @@ int main(int argc, char** argv) {
   try {
     if (parse(argc, argv, a) != 0) {
       std::cerr << "usage: quadsplit_stress [--count N] [--seconds S] [--threads T] [--scale X] [--first I] "
-                   "[--out DIR] | --kind NAME --seed K [--scale X] [--out DIR]\n";
+                   "[--out DIR] [--time-scale F] | --kind NAME --seed K [--scale X] [--out DIR]\n";
       return 2;
     }
   } catch (const std::exception&) {
