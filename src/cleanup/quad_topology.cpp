@@ -1,6 +1,8 @@
 #include "cleanup/quad_topology.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstddef>
 
 namespace quadsplit::detail {
 
@@ -34,11 +36,45 @@ QuadTopology::QuadTopology(WorkMesh& w) : work(w) {
   std::vector<std::uint8_t> on_boundary(nv, 0);
   for (std::size_t h = 0; h < 4 * nq; ++h)
     if (twin[h] < 0) on_boundary[from(static_cast<std::int32_t>(h))] = on_boundary[to(static_cast<std::int32_t>(h))] = 1;
+  wanted.assign(nv, 4.0f);
   for (std::size_t v = 0; v < nv; ++v) {
+    valence[v] = start[v + 1] - start[v];
     if (corner[v] < 0 || w.fixed[v] || on_boundary[v]) continue;
     free[v] = 1;
-    valence[v] = start[v + 1] - start[v];
   }
+  // The angle sum at every other node (boundary or fixed): a pass over the few corners there.
+  std::vector<double> angle(nv, 0.0);
+  for (std::size_t q = 0; q < nq; ++q)
+    for (int k = 0; k < 4; ++k) {
+      const NodeId v = w.quads[q][k];
+      if (free[v]) continue;
+      const Point &p = w.pts[v], &a = w.pts[w.quads[q][(k + 1) & 3]], &b = w.pts[w.quads[q][(k + 3) & 3]];
+      const double ux = a.x - p.x, uy = a.y - p.y, vx = b.x - p.x, vy = b.y - p.y;
+      angle[v] += std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);
+    }
+  for (std::size_t v = 0; v < nv; ++v)
+    if (!free[v] && corner[v] >= 0) wanted[v] = static_cast<float>(angle[v] / (0.5 * 3.14159265358979323846));
+}
+
+void QuadTopology::fan(NodeId v, std::vector<std::int32_t>& out) const {
+  out.clear();
+  const std::int32_t h0 = corner[v];
+  if (h0 < 0) return;
+  std::int32_t h = h0;
+  do {  // counter-clockwise until the star closes or the boundary is reached
+    out.push_back(h);
+    h = twin[prev(h)];
+  } while (h >= 0 && h != h0 && out.size() <= 4096);
+  if (h == h0) return;
+  std::size_t ccw = out.size();
+  h = twin[h0];
+  while (h >= 0 && out.size() <= 4096) {  // then clockwise from the start
+    h = next(h);
+    out.push_back(h);
+    h = twin[h];
+  }
+  std::reverse(out.begin() + static_cast<std::ptrdiff_t>(ccw), out.end());
+  std::rotate(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(ccw), out.end());
 }
 
 bool QuadTopology::star(NodeId v, std::vector<std::int32_t>& out) const {

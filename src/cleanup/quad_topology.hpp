@@ -22,11 +22,18 @@ class QuadTopology {
   HugePageArray<std::int32_t> twin;   ///< 4 per quad
   std::vector<std::uint8_t> dead;      ///< quad removed
   std::vector<std::int32_t> corner;    ///< per node: a half-edge leaving it (-1: unused)
-  std::vector<std::int32_t> valence;   ///< quads around each interior node
+  std::vector<std::int32_t> valence;   ///< quads around each node
   std::vector<std::uint8_t> free;      ///< movable interior node whose topology may change
+  /// Quads a node "wants": 4 for a free node; for any other node (fixed, or
+  /// on the mesh boundary) the sum of its quad angles over 90 degrees, so a
+  /// straight boundary node wants 2, a right-angle corner 1, a 270 degree corner 3.
+  std::vector<float> wanted;
 
   /// Half-edges leaving interior node v, counter-clockwise; false if its star is not closed.
   bool star(NodeId v, std::vector<std::int32_t>& out) const;
+  /// Half-edges leaving v in every quad at v, closed star or not (an open
+  /// fan is listed counter-clockwise from its first quad).
+  void fan(NodeId v, std::vector<std::int32_t>& out) const;
   NodeId from(std::int32_t h) const { return work.quads[h >> 2][h & 3]; }
   NodeId to(std::int32_t h) const { return work.quads[h >> 2][((h & 3) + 1) & 3]; }
   static std::int32_t next(std::int32_t h) { return (h & ~3) | ((h + 1) & 3); }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "cleanup/quad_topology.hpp"
@@ -13,6 +14,12 @@ namespace {
 constexpr double kFloor = 0.5;        // a move may lower good quads down to this, never below the mesh minimum
 constexpr double kSwapGain = 0.05;    // a rotation that keeps irregularity must gain this much worst quality
 constexpr int kRelaxSteps = 4;
+// A boundary node one quad away from what its angle wants costs about as much as an irregular interior node.
+constexpr double kBoundaryWeight = 48.0;
+// At the boundary, a rotation may cost up to this much structure (one more
+// irregular node) if it lifts a quad below kRescueBelow.
+constexpr double kRescueCost = 70.0;
+constexpr double kRescueBelow = 0.5;
 
 // Irregular nodes first (the share users see), then how far they are from 4.
 int irregularity(std::int32_t valence) { return (valence != 4 ? 64 : 0) + (valence - 4) * (valence - 4); }
@@ -54,7 +61,7 @@ class Cleanup {
  private:
   QuadTopology t_;
   double floor_ = kFloor;
-  std::vector<std::int32_t> star_, star2_, around_;
+  std::vector<std::int32_t> star_, star2_, around_, polish_quads_;
 
   double quality(const Quad& q) const {
     const auto& p = t_.work.pts;
@@ -167,6 +174,65 @@ class Cleanup {
     return false;
   }
 
+  // What a node costs at quad count c: a free node's irregularity, or for a
+  // boundary (or fixed) node how far c is from the count its angle wants.
+  double cost(NodeId v, std::int32_t c) const {
+    if (t_.free[v]) return irregularity(c);
+    const double d = c - static_cast<double>(t_.wanted[v]);
+    return kBoundaryWeight * d * d;
+  }
+  // Quads at a node may go down to 3 (interior) or 1 (boundary, fixed nodes: their fan is open or pinned).
+  bool may_lose(NodeId v) const {
+    if (t_.corner[v] < 0) return false;
+    return t_.free[v] ? t_.valence[v] >= 4 : t_.valence[v] >= 2;
+  }
+
+  bool has_edge_any(NodeId x, NodeId y) {
+    t_.fan(x, star2_);
+    for (std::int32_t h : star2_)
+      if (t_.to(h) == y || t_.from(QuadTopology::prev(h)) == y) return true;
+    return false;
+  }
+
+  // Pattern search on the free nodes: each moves to where the worst quality of its quads is highest.
+  void polish(const NodeId* nodes, int n) {
+    static constexpr double kDir[8][2] = {{1, 0}, {0.7071, 0.7071}, {0, 1}, {-0.7071, 0.7071},
+                                          {-1, 0}, {-0.7071, -0.7071}, {0, -1}, {0.7071, -0.7071}};
+    for (int round = 0; round < 2; ++round)
+      for (int i = 0; i < n; ++i) {
+        const NodeId v = nodes[i];
+        if (!t_.star(v, star2_) || star2_.empty()) continue;
+        polish_quads_.clear();
+        double h = INFINITY;
+        const Point p0 = t_.work.pts[v];
+        for (std::int32_t e : star2_) {
+          polish_quads_.push_back(e >> 2);
+          const Point& q = t_.work.pts[t_.to(e)];
+          h = std::min(h, std::hypot(q.x - p0.x, q.y - p0.y));
+        }
+        auto worst = [&]() {
+          double m = 2.0;
+          for (std::int32_t q : polish_quads_) m = std::min(m, quality(t_.work.quads[q]));
+          return m;
+        };
+        double best = worst();
+        Point best_p = p0;
+        for (double step = 0.25 * h; step > 0.02 * h; step *= 0.5)
+          for (int walk = 0; walk < 3; ++walk) {
+            bool improved = false;
+            const Point c = best_p;
+            for (const auto& d : kDir) {
+              t_.work.pts[v] = {c.x + step * d[0], c.y + step * d[1]};
+              const double q = worst();
+              if (q > best + 1e-9) best = q, best_p = t_.work.pts[v], improved = true;
+            }
+            t_.work.pts[v] = p0;
+            if (!improved) break;
+          }
+        if (!(best_p == p0)) t_.set_point(v, best_p);
+      }
+  }
+
   bool try_swap(std::int32_t h) {
     const std::int32_t tw = t_.twin[h];
     const std::int32_t q1 = h >> 2, q2 = tw >> 2;
@@ -174,24 +240,36 @@ class Cleanup {
     const int k1 = h & 3, k2 = tw & 3;
     const Quad Q1 = t_.work.quads[q1], Q2 = t_.work.quads[q2];
     const NodeId a = Q1[k1], b = Q1[(k1 + 1) % 4];
-    if (!usable(a) || !usable(b) || t_.valence[a] < 4 || t_.valence[b] < 4) return false;
+    // Both ends input nodes: it may be a leader edge, which must stay.
+    if (t_.work.fixed[a] && t_.work.fixed[b]) return false;
+    if (!may_lose(a) || !may_lose(b)) return false;
     // The hexagon b, c, d, a, e, f (counter-clockwise) and its outer half-edges' twins.
     const std::array<NodeId, 6> H = {b, Q1[(k1 + 2) % 4], Q1[(k1 + 3) % 4], a, Q2[(k2 + 2) % 4], Q2[(k2 + 3) % 4]};
+    bool at_boundary = false;
+    for (NodeId v : H) at_boundary = at_boundary || !t_.free[v];
+    const double base = cost(a, t_.valence[a] - 1) - cost(a, t_.valence[a]) + cost(b, t_.valence[b] - 1) -
+                        cost(b, t_.valence[b]);
+    double gains[3] = {0, -1e300, -1e300};
     {  // Cheap exit first: neither new diagonal can pay off (most edges of a regular region).
-      const int base0 = irregularity(t_.valence[a] - 1) - irregularity(t_.valence[a]) +
-                        irregularity(t_.valence[b] - 1) - irregularity(t_.valence[b]);
       bool hope = false;
-      for (int s = 1; s <= 2 && !hope; ++s) {
+      for (int s = 1; s <= 2; ++s) {
         const NodeId x = H[s], y = H[s + 3];
-        hope = usable(x) && usable(y) &&
-               base0 + irregularity(t_.valence[x] + 1) - irregularity(t_.valence[x]) +
-                       irregularity(t_.valence[y] + 1) - irregularity(t_.valence[y]) <= 0;
+        if (t_.corner[x] < 0 || t_.corner[y] < 0) continue;
+        gains[s] = -(base + cost(x, t_.valence[x] + 1) - cost(x, t_.valence[x]) + cost(y, t_.valence[y] + 1) -
+                     cost(y, t_.valence[y]));
+        hope = hope || gains[s] >= 0.0 || (at_boundary && gains[s] >= -kRescueCost);
       }
       if (!hope) return false;
     }
     for (int i = 0; i < 6; ++i)
       for (int j = i + 1; j < 6; ++j)
         if (H[i] == H[j]) return false;
+    // A move that does not lower the cost must rescue a bad quad at the boundary.
+    double here = 2.0;
+    if (at_boundary && gains[1] <= 0.0 && gains[2] <= 0.0) {
+      here = std::min(quality(Q1), quality(Q2));
+      if (!(here < kRescueBelow)) return false;
+    }
     std::array<std::int32_t, 6> ext{};
     ext[0] = t_.twin[4 * q1 + (k1 + 1) % 4];  // b->c
     ext[1] = t_.twin[4 * q1 + (k1 + 2) % 4];  // c->d
@@ -199,8 +277,6 @@ class Cleanup {
     ext[3] = t_.twin[4 * q2 + (k2 + 1) % 4];  // a->e
     ext[4] = t_.twin[4 * q2 + (k2 + 2) % 4];  // e->f
     ext[5] = t_.twin[4 * q2 + (k2 + 3) % 4];  // f->b
-    const int base = irregularity(t_.valence[a] - 1) - irregularity(t_.valence[a]) +
-                     irregularity(t_.valence[b] - 1) - irregularity(t_.valence[b]);
     std::array<NodeId, 6> hex_free{};
     int nfree = 0;
     for (NodeId v : H)
@@ -208,13 +284,17 @@ class Cleanup {
     double before = -2.0;
     for (int s = 1; s <= 2; ++s) {
       const NodeId x = H[s], y = H[s + 3];
-      if (!usable(x) || !usable(y)) continue;
-      const int gain = -(base + irregularity(t_.valence[x] + 1) - irregularity(t_.valence[x]) +
-                         irregularity(t_.valence[y] + 1) - irregularity(t_.valence[y]));
-      if (gain < 0) continue;
-      if (has_edge(x, y)) continue;
+      const double gain = gains[s];
+      if (gain < -1e299) continue;
+      if (gain < 0.0 && !(at_boundary && gain >= -kRescueCost)) continue;
+      if (gain == 0.0 && !at_boundary && !(t_.free[x] && t_.free[y])) continue;
+      if (t_.work.fixed[x] && t_.work.fixed[y]) continue;  // keep input nodes' edges to the interior
+      if (has_edge_any(x, y)) continue;
       if (before < -1.0) {
-        before = worst_near(hex_free.data(), nfree);
+        collect_quads(hex_free.data(), nfree);
+        around_.push_back(q1);
+        around_.push_back(q2);
+        before = worst_around();
         if (before < 0.0) return false;
       }
       const std::size_t mark = t_.mark();
@@ -241,9 +321,24 @@ class Cleanup {
       t_.set_valence(x, t_.valence[x] + 1);
       t_.set_valence(y, t_.valence[y] + 1);
       relax(hex_free.data(), nfree);
-      const double after = worst_near(hex_free.data(), nfree);
-      const bool ok = gain > 0 ? accept(before, after) : (after > 0.0 && after >= before + kSwapGain);
-      if (ok) {
+      auto after_move = [&]() {
+        collect_quads(hex_free.data(), nfree);
+        around_.push_back(q1);
+        around_.push_back(q2);
+        return worst_around();
+      };
+      auto ok_now = [&](double after) {
+        if (gain > 0.0) return accept(before, after);
+        if (gain == 0.0 && !at_boundary) return after > 0.0 && after >= before + kSwapGain;
+        // At the boundary without a cost gain: only to lift the worst quad clearly (towards the 30-150 degree range).
+        return after > 0.0 && after >= before + kSwapGain && after >= std::min(kRescueBelow, before + 0.2);
+      };
+      double after = after_move();
+      if (!ok_now(after) && at_boundary && nfree > 0) {
+        polish(hex_free.data(), nfree);
+        after = after_move();
+      }
+      if (ok_now(after)) {
         t_.forget();
         return true;
       }

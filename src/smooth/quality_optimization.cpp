@@ -53,9 +53,11 @@ OptimizeStats optimize_worst_quality(WorkMesh& work, const NodeRings& rings, int
     std::size_t moved = 0;
     for (NodeId v : candidates) {
       mark[v] = 0;
-      double best = cached_ring_quality(rings, sj, v);
-      if (best < 0.0 || best >= target) continue;
+      const double cached = cached_ring_quality(rings, sj, v);
+      if (cached < 0.0 || cached >= target) continue;
       const Point start = work.pts[v];
+      double best = ring_moving_quality(work, rings, v, start, best_trial.data());
+      if (best < 0.0) continue;
       Point best_pos = start;
       const double h = shortest_edge(work, rings, v);
       for (double step = 0.25 * h; step > 0.01 * h; step *= 0.5) {
@@ -65,7 +67,7 @@ OptimizeStats optimize_worst_quality(WorkMesh& work, const NodeRings& rings, int
           const Point centre = best_pos;
           for (const auto& d : kDirs) {
             const Point p{centre.x + step * d[0], centre.y + step * d[1]};
-            const double q = ring_quality(work, rings, v, p, trial.data());
+            const double q = ring_moving_quality(work, rings, v, p, trial.data());
             if (q > best + 1e-9) {
               best = q;
               best_pos = p;

@@ -18,8 +18,8 @@ namespace quadsplit::detail {
 /// when the rounded value is near 0) or closer to a sliver than
 /// `clearance` (exact distances only when the cheap bound, shortest edge x
 /// smallest sine, cannot decide).
-inline double checked_quad_quality(const Point& p, const Point& a, const Point& o, const Point& b,
-                                   double clearance) {
+inline double checked_quad_quality(const Point& p, const Point& a, const Point& o, const Point& b, double clearance,
+                                   double* moving = nullptr) {
   const double e0x = a.x - p.x, e0y = a.y - p.y;  // p -> a
   const double e1x = o.x - a.x, e1y = o.y - a.y;  // a -> o
   const double e2x = b.x - o.x, e2y = b.y - o.y;  // o -> b
@@ -31,11 +31,13 @@ inline double checked_quad_quality(const Point& p, const Point& a, const Point& 
   const double ca = (e0x * e1y - e0y * e1x) / (l0 * l1);
   const double co = (e1x * e2y - e1y * e2x) / (l1 * l2);
   const double cb = (e2x * e3y - e2y * e3x) / (l2 * l3);
-  const double sj = std::min(std::min(cp, ca), std::min(co, cb));
+  const double pab = std::min(cp, std::min(ca, cb));
+  const double sj = std::min(pab, co);
   if (!(sj > 1e-10) && !strictly_convex(p, a, o, b)) return -1.0;
   if (!(sj > 0.0)) return -1.0;
   const double shortest = std::min(std::min(l0, l1), std::min(l2, l3));
   if (!(0.99 * shortest * sj > clearance) && !(quad_clearance(p, a, o, b) > clearance)) return -1.0;
+  if (moving) *moving = pab;  // the corners that move with p (o's does not)
   return sj;
 }
 
@@ -61,6 +63,27 @@ inline double ring_quality(const WorkMesh& work, const NodeRings& rings, NodeId 
     if (q < 0.0) return -1.0;
     out[i - b] = q;
     worst = std::min(worst, q);
+  }
+  return worst;
+}
+
+/// As ring_quality, but returns the worst corner sine over the corners that
+/// move with v (at v and at its edge neighbours; the corner opposite v in
+/// each quad keeps its angle). Maximising this instead of the quads' worst
+/// value is not stalled by a quad whose worst corner v cannot change (a
+/// sharp boundary corner across the quad), and it never lowers the ring's
+/// worst quad: that is the smaller of this value and the fixed corners.
+inline double ring_moving_quality(const WorkMesh& work, const NodeRings& rings, NodeId v, const Point& p, double* out) {
+  const std::int32_t b = rings.begin(v), e = rings.end(v);
+  double worst = 2.0;
+  for (std::int32_t i = b; i < e; ++i) {
+    const NodeId next = rings.slots[i + 1 < e ? i + 1 : b].nbr;
+    double moving = 0.0;
+    const double q = checked_quad_quality(p, work.pts[rings.slots[i].nbr], work.pts[rings.slots[i].opp], work.pts[next],
+                                          work.clearance, &moving);
+    if (q < 0.0) return -1.0;
+    out[i - b] = q;
+    worst = std::min(worst, moving);
   }
   return worst;
 }
