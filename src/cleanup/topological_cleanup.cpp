@@ -20,6 +20,8 @@ constexpr double kBoundaryWeight = 48.0;
 // irregular node) if it lifts a quad below kRescueBelow.
 constexpr double kRescueCost = 70.0;
 constexpr double kRescueBelow = 0.5;
+// A node elimination may lower the worst quad around it only down to this (or the mesh minimum).
+constexpr double kRemovalFloor = 0.75;
 
 // Irregular nodes first (the share users see), then how far they are from 4.
 int irregularity(std::int32_t valence) { return (valence != 4 ? 64 : 0) + (valence - 4) * (valence - 4); }
@@ -43,6 +45,9 @@ class Cleanup {
       for (std::size_t q = 0; q < nq; ++q)
         for (int k = 0; k < 2; ++k)
           if (!t_.dead[q] && try_collapse(static_cast<std::int32_t>(q), k)) ++stats.collapses, ++changed;
+      const auto nv = static_cast<NodeId>(t_.work.size());
+      for (NodeId v = 0; v < nv; ++v)
+        if (t_.free[v] && t_.valence[v] == 3 && t_.corner[v] >= 0 && try_remove3(v)) ++stats.removals, ++changed;
       for (std::size_t h = 0; h < 4 * nq; ++h) {
         const auto hh = static_cast<std::int32_t>(h);
         if (!t_.dead[h >> 2] && t_.twin[h] > hh && try_swap(hh)) ++stats.swaps, ++changed;
@@ -181,6 +186,8 @@ class Cleanup {
     const double d = c - static_cast<double>(t_.wanted[v]);
     return kBoundaryWeight * d * d;
   }
+  // 1 if v would be an irregular interior node at quad count c (what the irregular share counts).
+  int irregular(NodeId v, std::int32_t c) const { return t_.free[v] && c != 4 ? 1 : 0; }
   // Quads at a node may go down to 3 (interior) or 1 (boundary, fixed nodes: their fan is open or pinned).
   bool may_lose(NodeId v) const {
     if (t_.corner[v] < 0) return false;
@@ -231,6 +238,113 @@ class Cleanup {
           }
         if (!(best_p == p0)) t_.set_point(v, best_p);
       }
+  }
+
+  // Node elimination: the three quads around an interior node v of valence 3
+  // form a hexagon n0 o0 n1 o1 n2 o2 (n: v's edge neighbours); it becomes two
+  // quads split by a diagonal, so v goes, two of the n lose a quad and one o gains one.
+  bool try_remove3(NodeId v) {
+    if (!t_.star(v, star_) || star_.size() != 3) return false;
+    std::array<NodeId, 6> H{};
+    std::array<std::int32_t, 6> ext{};
+    std::array<std::int32_t, 3> qs{};
+    for (int k = 0; k < 3; ++k) {
+      const std::int32_t hk = star_[k];
+      qs[k] = hk >> 2;
+      H[2 * k] = t_.to(hk);
+      H[2 * k + 1] = t_.to(QuadTopology::next(hk));
+      ext[2 * k] = t_.twin[QuadTopology::next(hk)];
+      ext[2 * k + 1] = t_.twin[QuadTopology::next(QuadTopology::next(hk))];
+    }
+    for (int i = 0; i < 6; ++i)
+      for (int j = i + 1; j < 6; ++j)
+        if (H[i] == H[j]) return false;
+    for (int k = 0; k < 3; ++k)
+      if (t_.work.quads[qs[k]][0] < 0) return false;
+    std::array<NodeId, 6> hex_free{};
+    int nfree = 0;
+    for (NodeId u : H)
+      if (usable(u)) hex_free[nfree++] = u;
+    // Only next to the boundary: inside, the collapses and rotations do better
+    // (two larger quads there cost more worst quality than the smoothers recover).
+    bool at_boundary = false;
+    for (NodeId u : H) at_boundary = at_boundary || !t_.free[u];
+    if (!at_boundary) return false;
+    double before = -2.0;
+    for (int s = 0; s < 3; ++s) {
+      // Diagonal H[s] - H[s+3]; the n's (even positions) not on it lose a quad, the o on it gains one.
+      const NodeId x = H[s], y = H[s + 3];
+      double gain = cost(v, 3);
+      int more_irregular = -1;  // v goes
+      bool ok = true;
+      for (int i = 0; i < 6; ++i) {
+        const NodeId u = H[i];
+        const bool on_diag = i == s || i == s + 3;
+        const int d = (i % 2 == 0) ? (on_diag ? 0 : -1) : (on_diag ? 1 : 0);
+        if (d == 0) continue;
+        if (d < 0 && !may_lose(u)) ok = false;
+        gain += cost(u, t_.valence[u]) - cost(u, t_.valence[u] + d);
+        more_irregular += irregular(u, t_.valence[u] + d) - irregular(u, t_.valence[u]);
+      }
+      // One interior node fewer: the irregular share drops only if the irregular count does.
+      if (!ok || gain <= 0.0 || more_irregular >= 0) continue;
+      if (has_edge_any(x, y)) continue;
+      if (before < -1.0) {
+        collect_quads(hex_free.data(), nfree);
+        for (std::int32_t q : qs) around_.push_back(q);
+        std::sort(around_.begin(), around_.end());
+        around_.erase(std::unique(around_.begin(), around_.end()), around_.end());
+        before = worst_around();
+        if (before < 0.0) return false;
+      }
+      const std::size_t mark = t_.mark();
+      const std::int32_t qa = qs[0], qb = qs[1];
+      for (int i = 0; i < 4; ++i) {
+        t_.set_corner(qa, i, H[(s + i) % 6]);
+        t_.set_corner(qb, i, H[(s + 3 + i) % 6]);
+      }
+      for (int i = 0; i < 3; ++i) {
+        const std::int32_t ea = ext[(s + i) % 6], eb = ext[(s + 3 + i) % 6];
+        t_.set_twin(4 * qa + i, ea);
+        if (ea >= 0) t_.set_twin(ea, 4 * qa + i);
+        t_.set_twin(4 * qb + i, eb);
+        if (eb >= 0) t_.set_twin(eb, 4 * qb + i);
+      }
+      t_.set_twin(4 * qa + 3, 4 * qb + 3);
+      t_.set_twin(4 * qb + 3, 4 * qa + 3);
+      t_.set_dead(qs[2]);
+      for (int i = 0; i < 4; ++i) {
+        t_.set_node_corner(H[(s + i) % 6], 4 * qa + i);
+        if (i > 0) t_.set_node_corner(H[(s + 3 + i) % 6], 4 * qb + i);
+      }
+      for (int i = 0; i < 6; ++i) {
+        const bool on_diag = i == s || i == s + 3;
+        const int d = (i % 2 == 0) ? (on_diag ? 0 : -1) : (on_diag ? 1 : 0);
+        if (d != 0) t_.set_valence(H[i], t_.valence[H[i]] + d);
+      }
+      t_.set_node_corner(v, -1);
+      t_.set_valence(v, 0);
+      relax(hex_free.data(), nfree);
+      auto after_move = [&]() {
+        collect_quads(hex_free.data(), nfree);
+        around_.push_back(qa);
+        around_.push_back(qb);
+        return worst_around();
+      };
+      // Stricter than the other moves: the smoothers recover less around the two larger quads.
+      auto ok_now = [&](double after) { return after > 0.0 && after >= std::min(before, std::max(floor_, kRemovalFloor)); };
+      double after = after_move();
+      if (!ok_now(after) && nfree > 0) {
+        polish(hex_free.data(), nfree);
+        after = after_move();
+      }
+      if (ok_now(after)) {
+        t_.forget();
+        return true;
+      }
+      t_.undo_to(mark);
+    }
+    return false;
   }
 
   bool try_swap(std::int32_t h) {
@@ -286,6 +400,13 @@ class Cleanup {
       const NodeId x = H[s], y = H[s + 3];
       const double gain = gains[s];
       if (gain < -1e299) continue;
+      const int more_irregular = irregular(a, t_.valence[a] - 1) - irregular(a, t_.valence[a]) +
+                                 irregular(b, t_.valence[b] - 1) - irregular(b, t_.valence[b]) +
+                                 irregular(x, t_.valence[x] + 1) - irregular(x, t_.valence[x]) +
+                                 irregular(y, t_.valence[y] + 1) - irregular(y, t_.valence[y]);
+      // Never more irregular interior nodes, except by one to lift a bad quad at the boundary.
+      const bool rescue_only = more_irregular > 0 || gain < 0.0;
+      if (more_irregular > 1 || (rescue_only && !at_boundary)) continue;
       if (gain < 0.0 && !(at_boundary && gain >= -kRescueCost)) continue;
       if (gain == 0.0 && !at_boundary && !(t_.free[x] && t_.free[y])) continue;
       if (t_.work.fixed[x] && t_.work.fixed[y]) continue;  // keep input nodes' edges to the interior
@@ -328,6 +449,7 @@ class Cleanup {
         return worst_around();
       };
       auto ok_now = [&](double after) {
+        if (rescue_only) return after > 0.0 && after >= before + kSwapGain && after >= std::min(kRescueBelow, before + 0.2);
         if (gain > 0.0) return accept(before, after);
         if (gain == 0.0 && !at_boundary) return after > 0.0 && after >= before + kSwapGain;
         // At the boundary without a cost gain: only to lift the worst quad clearly (towards the 30-150 degree range).

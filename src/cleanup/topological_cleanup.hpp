@@ -11,6 +11,7 @@ namespace quadsplit::detail {
 struct CleanupStats {
   std::size_t collapses = 0;  ///< quads removed between two valence-3 nodes
   std::size_t swaps = 0;      ///< edges rotated inside their two quads
+  std::size_t removals = 0;   ///< valence-3 interior nodes removed (their three quads become two)
   int passes = 0;
 };
 

@@ -54,7 +54,7 @@ std::vector<StageReport> improve_quality(WorkMesh& work, const MeshOptions& opti
   if (options.cleanup) {
     StageTimer t(work, stages, "cleanup", current);
     const CleanupStats s = topological_cleanup(work, 3, current);
-    current = t.finish(s.collapses + s.swaps);
+    current = t.finish(s.collapses + s.swaps + s.removals);
   }
   if (options.smooth_sweeps <= 0) return stages;
   // The rings are built inside each timed stage that needs them first.
