@@ -13,3 +13,8 @@ target_include_directories(quadsplit_quality_timing PRIVATE ${PROJECT_SOURCE_DIR
 # Split-cost tuning harness (docs/quality.md).
 add_executable(quadsplit_tune_split_cost tune_split_cost.cpp)
 target_link_libraries(quadsplit_tune_split_cost PRIVATE quadsplit quadsplit_warnings)
+
+# CPU and wall time of the splitting stage for 1 and 2 threads (docs/benchmarks.md).
+add_executable(quadsplit_split_timing split_timing.cpp)
+target_link_libraries(quadsplit_split_timing PRIVATE quadsplit quadsplit_warnings)
+target_include_directories(quadsplit_split_timing PRIVATE ${PROJECT_SOURCE_DIR}/src)
