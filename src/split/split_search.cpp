@@ -131,8 +131,12 @@ struct Scored {
 // a search clears nothing; a pair that finds no slot is simply rescored.
 class CostMemo {
  public:
-  void start() {
+  // Starts a search of a loop of n nodes: a small loop sees few pairs, so
+  // it uses a part of the table that stays in the first-level cache.
+  void start(int n) {
     if (slots_.empty()) slots_.resize(kSlots);
+    mask_ = kSlots - 1;
+    while (mask_ > kMinSlots - 1 && mask_ + 1 > 16 * static_cast<std::size_t>(n)) mask_ >>= 1;
     if (++generation_ == 0) {  // wrapped: old stamps could look current
       for (Slot& s : slots_) s.generation = 0;
       generation_ = 1;
@@ -144,7 +148,7 @@ class CostMemo {
     std::size_t h = (static_cast<std::size_t>(a) * 0x9E3779B1u + static_cast<std::size_t>(b) * 0x85EBCA77u) >> 7;
     Slot* free_slot = nullptr;
     for (int probe = 0; probe < kProbes; ++probe, ++h) {
-      Slot& s = slots_[h & (kSlots - 1)];
+      Slot& s = slots_[h & mask_];
       if (s.generation != generation_) {
         free_slot = &s;
         break;
@@ -162,6 +166,7 @@ class CostMemo {
 
  private:
   static constexpr std::size_t kSlots = 4096;
+  static constexpr std::size_t kMinSlots = 512;
   static constexpr int kProbes = 8;
   struct Slot {
     std::uint32_t generation = 0;
@@ -170,18 +175,34 @@ class CostMemo {
   };
   std::vector<Slot> slots_;
   std::uint32_t generation_ = 0;
+  std::size_t mask_ = kSlots - 1;
 };
 
 class SplitSearch {
  public:
   SplitSearch(const Walk& walk, const WorkMesh& work, const CostWeights& w, double diagonal)
-      : walk_(walk), work_(work), w_(w), diagonal_(diagonal), g_(thread_geometry(walk, work)), n_(static_cast<int>(walk.size())) {}
+      : walk_(walk),
+        work_(work),
+        w_(w),
+        diagonal_(diagonal),
+        g_(thread_geometry(walk, work)),
+        n_(static_cast<int>(walk.size())),
+        ramp_start_(ramp_radians(w.ramp_start)),
+        ramp_end_(ramp_radians(w.ramp_end)) {}
 
   std::optional<SplitChoice> run(SplitSearchMode mode) {
     if (mode == SplitSearchMode::Exhaustive) stride_cap_ = 1 << 30;
+    // Each search first finds only the cheapest candidate, whose bound
+    // prunes far more pairs than that of the 8th or 32nd cheapest. It is
+    // the first the longer list would validate, so if it is valid it is the
+    // line that list would choose; only if not is the list built.
     if (mode == SplitSearchMode::Fast && n_ > kFastMin) {
+      const std::vector<Scored> best = fast_candidates(1);
+      if (!best.empty())
+        if (auto m = validate(best[0].a, best[0].b)) return SplitChoice{best[0].a, best[0].b, *m, best[0].cost};
       std::vector<Scored> cands = fast_candidates(32);
       for (const Scored& c : cands) {
+        if (!best.empty() && c.a == best[0].a && c.b == best[0].b) continue;  // validated above
         if (auto m = validate(c.a, c.b)) return SplitChoice{c.a, c.b, *m, c.cost};
       }
     }
@@ -189,6 +210,7 @@ class SplitSearch {
     // corner (a 3-node half needs three nodes on a short line: a dense,
     // badly shaped 4-1-1 patch); then halves of poor quality; last, thin
     // cuts (small angles, thin halves) rather than the fallback.
+    Scored rejected{0.0, -1, -1};
     for (int pass = 0; pass < 5; ++pass) {
       allow_corner_cuts_ = pass >= 2;
       min_half_quality_ = pass >= 3 ? 0.0 : kMinHalfQuality;
@@ -198,9 +220,19 @@ class SplitSearch {
       // the bound's pruning against re-running: the line chosen is the same.
       const std::size_t keep = pass == 0 ? 8 : std::size_t{1} << 30;
       const int stride = n_ > stride_cap_ ? (n_ + stride_cap_ - 1) / stride_cap_ : 1;
+      if (pass == 0) {
+        const std::vector<Scored> best = best_candidates(1, stride);
+        if (best.empty()) {
+          pass = 1;  // no candidate under these rules at all
+          continue;
+        }
+        if (auto m = validate(best[0].a, best[0].b)) return SplitChoice{best[0].a, best[0].b, *m, best[0].cost};
+        rejected = best[0];
+      }
       std::vector<Scored> cands = best_candidates(keep, stride);
       std::sort(cands.begin(), cands.end());
       for (const Scored& c : cands) {
+        if (pass <= 1 && c.a == rejected.a && c.b == rejected.b) continue;  // validated above, same rules
         if (auto m = validate(c.a, c.b)) return SplitChoice{c.a, c.b, *m, c.cost};
       }
       if (pass == 0 && cands.size() < keep) pass = 1;  // the first pass already saw them all
@@ -239,7 +271,7 @@ class SplitSearch {
     if (!(alpha1 > min_angle_ && alpha1 < g_.theta[a] - min_angle_)) return INFINITY;
     const double alpha3 = wrap_positive(d + kPi - g_.dir_next[b]);
     if (!(alpha3 > min_angle_ && alpha3 < g_.theta[b] - min_angle_)) return INFINITY;
-    f += w_.angle * angle_term(alpha1, g_.theta[a] - alpha1, alpha3, g_.theta[b] - alpha3, w_);
+    f += w_.angle * angle_term_ramp(alpha1, g_.theta[a] - alpha1, alpha3, g_.theta[b] - alpha3, ramp_start_, ramp_end_);
     if (w_.node_error > 0.0) {
       const double want = wanted_edges(work_, na, nb) - 1.0;
       const int m = nodes_on_split(work_, na, nb, a, b, n_);
@@ -316,7 +348,7 @@ class SplitSearch {
     std::vector<Scored> top;
     top.reserve(keep + 1);
     static thread_local CostMemo memo;
-    memo.start();
+    memo.start(n_);
     auto see = [&](const Scored& t) {
       if (top.size() == keep && !(t < top.back())) return;
       const auto at = std::lower_bound(top.begin(), top.end(), t);
@@ -451,6 +483,7 @@ class SplitSearch {
   double diagonal_;
   const WalkGeometry& g_;
   int n_;
+  double ramp_start_, ramp_end_;  // the angle term's ramp in radians
   std::optional<SegmentGrid> grid_;
   int stride_cap_ = kFullSearch;
   bool allow_corner_cuts_ = false;
