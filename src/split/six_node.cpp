@@ -1,6 +1,8 @@
 #include "split/six_node.hpp"
 
+#include <array>
 #include <cmath>
+#include <initializer_list>
 
 #include "geometry/convex_quad.hpp"
 #include "quadsplit/quality.hpp"
@@ -8,7 +10,8 @@
 namespace quadsplit::detail {
 namespace {
 
-using Quads = std::vector<std::array<int, 4>>;
+using Quads = FixedList<std::array<int, 4>, 8>;
+using Extra = FixedList<Point, 6>;
 
 constexpr double kNearlyPerfect = 0.999;
 
@@ -22,7 +25,7 @@ Point mix(std::initializer_list<std::pair<double, Point>> terms) {
 }
 
 // Scores a candidate patch: empty if a quad is not strictly convex or is a
-// sliver. The patch's vectors are built only for a valid candidate (this
+// sliver. The patch is built only for a valid candidate (this
 // runs for every 6-node loop and every 6-node half a split search tries).
 // A patch whose minimum is not above `beat` (the best one so far) is dropped
 // unbuilt: keep_best would not take it.
@@ -42,14 +45,18 @@ std::optional<SixNodePatch> evaluate(const std::array<Point, 6>& p, const std::a
   }
   for (const auto& q : quads)
     if (quad_clearance(at(q[0]), at(q[1]), at(q[2]), at(q[3])) <= clearance) return std::nullopt;
-  return SixNodePatch{std::vector<Point>(extra.begin(), extra.end()), Quads(quads.begin(), quads.end()), worst};
+  SixNodePatch patch;
+  for (const Point& e : extra) patch.new_points.push_back(e);
+  for (const auto& q : quads) patch.quads.push_back(q);
+  patch.min_quality = worst;
+  return patch;
 }
 
 // The minimum a candidate must exceed to replace `best`.
 double to_beat(const std::optional<SixNodePatch>& best) { return best ? best->min_quality : -INFINITY; }
 
 // The same for a patch of any size (the composed 4-1-1 patch).
-std::optional<SixNodePatch> evaluate(const std::array<Point, 6>& p, std::vector<Point> extra, Quads quads,
+std::optional<SixNodePatch> evaluate(const std::array<Point, 6>& p, const Extra& extra, const Quads& quads,
                                      double clearance) {
   auto at = [&](int i) -> const Point& { return i < 6 ? p[i] : extra[i - 6]; };
   double worst = 2.0;
@@ -59,11 +66,11 @@ std::optional<SixNodePatch> evaluate(const std::array<Point, 6>& p, std::vector<
       return std::nullopt;
     worst = std::min(worst, scaled_jacobian({at(q[0]), at(q[1]), at(q[2]), at(q[3])}));
   }
-  return SixNodePatch{std::move(extra), std::move(quads), worst};
+  return SixNodePatch{extra, quads, worst};
 }
 
-void keep_best(std::optional<SixNodePatch>& best, std::optional<SixNodePatch> cand) {
-  if (cand && (!best || cand->min_quality > best->min_quality)) best = std::move(cand);
+void keep_best(std::optional<SixNodePatch>& best, const std::optional<SixNodePatch>& cand) {
+  if (cand && (!best || cand->min_quality > best->min_quality)) best = cand;
 }
 
 std::array<Point, 6> rotated(const std::array<Point, 6>& p, int r) {
@@ -73,7 +80,8 @@ std::array<Point, 6> rotated(const std::array<Point, 6>& p, int r) {
 }
 
 // Maps the local indices of a patch built on rotation r back to p's order.
-SixNodePatch unrotate(SixNodePatch patch, int r) {
+SixNodePatch unrotate(const SixNodePatch& rotated_patch, int r) {
+  SixNodePatch patch = rotated_patch;
   for (auto& q : patch.quads)
     for (int& i : q)
       if (i < 6) i = (i + r) % 6;
@@ -113,17 +121,30 @@ std::optional<SixNodePatch> split_through(const std::array<Point, 6>& p, double 
 
 // The best simple pattern; stops at the first better than `enough`.
 std::optional<SixNodePatch> best_simple(const std::array<Point, 6>& p, double eps, double enough = 2.0) {
+  // Each pattern keeps some of the loop's own corners as quad corners,
+  // which must then turn left (strictly) in the loop: the patterns that
+  // keep a straight or reflex corner fail whatever their new points, so
+  // they are skipped without being built (the result is the same; this
+  // runs for every 6-node loop and every 6-node half a search validates).
+  std::array<bool, 6> convex{};
+  for (int i = 0; i < 6; ++i) convex[i] = orient2d(p[(i + 5) % 6], p[i], p[(i + 1) % 6]) > 0;
+  auto turns = [&](int r, std::initializer_list<int> corners) {
+    for (int i : corners)
+      if (!convex[(i + r) % 6]) return false;
+    return true;
+  };
   std::optional<SixNodePatch> best;
   auto done = [&] { return best && best->min_quality > enough; };
   for (int r = 0; r < 6; ++r) {
     const auto q = rotated(p, r);
-    if (r < 3)
+    if (r < 3 && turns(r, {1, 2, 4, 5}))
       if (auto c = one_cut(q, eps, to_beat(best))) keep_best(best, unrotate(*c, r));
     if (done()) return best;
-    if (r < 2)
+    if (r < 2 && turns(r, {1, 3, 5}))
       if (auto c = centre_node(q, eps, to_beat(best))) keep_best(best, unrotate(*c, r));
     if (done()) return best;
-    if (auto c = two_nodes(q, eps, to_beat(best))) keep_best(best, unrotate(*c, r));
+    if (turns(r, {0, 3}))
+      if (auto c = two_nodes(q, eps, to_beat(best))) keep_best(best, unrotate(*c, r));
     if (done()) return best;
   }
   return best;
@@ -144,7 +165,9 @@ std::optional<SixNodePatch> split_through(const std::array<Point, 6>& p, double 
   auto l = best_simple(lp, eps);
   auto r = best_simple(rp, eps);
   if (!l || !r) return std::nullopt;
-  std::vector<Point> extra{r1, r2};
+  Extra extra;
+  extra.push_back(r1);
+  extra.push_back(r2);
   Quads quads;
   auto append = [&](const SixNodePatch& half, const std::array<int, 6>& map) {
     const int base = static_cast<int>(extra.size()) + 6;
@@ -156,7 +179,7 @@ std::optional<SixNodePatch> split_through(const std::array<Point, 6>& p, double 
   };
   append(*l, left);
   append(*r, right);
-  return evaluate(p, std::move(extra), std::move(quads), eps);
+  return evaluate(p, extra, quads, eps);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // Resolving a 6-node loop into quads (the paper's case table, generalised).
 
 #include <array>
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -9,11 +10,32 @@
 
 namespace quadsplit::detail {
 
+/// A list of at most N values stored in place (a patch is built for every
+/// 6-node loop and every 6-node half a split search tries: no allocation).
+template <class T, std::size_t N>
+class FixedList {
+ public:
+  void push_back(const T& v) { items_[size_++] = v; }
+  std::size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  const T& operator[](std::size_t i) const { return items_[i]; }
+  T& operator[](std::size_t i) { return items_[i]; }
+  const T* begin() const { return items_.data(); }
+  const T* end() const { return items_.data() + size_; }
+  T* begin() { return items_.data(); }
+  T* end() { return items_.data() + size_; }
+
+ private:
+  std::array<T, N> items_{};
+  std::size_t size_ = 0;
+};
+
 /// Quads over local indices: 0..5 are the loop's nodes in order, 6.. the new
-/// interior points.
+/// interior points. The largest patch (4-1-1: a cut with two nodes, each
+/// half with two more) has 6 new points and 8 quads.
 struct SixNodePatch {
-  std::vector<Point> new_points;
-  std::vector<std::array<int, 4>> quads;
+  FixedList<Point, 6> new_points;
+  FixedList<std::array<int, 4>, 8> quads;
   double min_quality = -1.0;  ///< smallest scaled Jacobian of its quads
 };
 
