@@ -1,6 +1,7 @@
 #include "split/recursive_split.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <condition_variable>
@@ -56,10 +57,12 @@ bool resolve_six(const Walk& walk, WorkMesh& work) {
   for (int i = 0; i < 6; ++i) p[i] = work.pts[walk[i]];
   auto patch = resolve_six_node_loop(p, work.clearance);
   if (!patch) return false;
-  std::vector<NodeId> local(walk.begin(), walk.end());
+  std::array<NodeId, 6 + 6> local{};  // the walk's nodes, then the patch's new ones
+  for (int i = 0; i < 6; ++i) local[i] = walk[i];
   double h = 0;
   for (NodeId v : walk) h += work.spacing[v] / 6;
-  for (const Point& q : patch->new_points) local.push_back(work.add_node(q, h, false, 4));
+  int k = 6;
+  for (const Point& q : patch->new_points) local[k++] = work.add_node(q, h, false, 4);
   for (const auto& q : patch->quads) work.quads.push_back({local[q[0]], local[q[1]], local[q[2]], local[q[3]]});
   return true;
 }
@@ -119,14 +122,42 @@ struct TaskResult {
   std::exception_ptr error;
 };
 
-TaskResult run_task(Pending item, const WorkMesh& base, const MeshOptions& options, double diagonal) {
+// Task meshes whose results have been merged, kept with their capacity:
+// without it every task allocates (and the kernel zeroes) its arrays anew.
+class MeshPool {
+ public:
+  WorkMesh take() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (free_.empty()) return WorkMesh{};
+    WorkMesh m = std::move(free_.back());
+    free_.pop_back();
+    return m;
+  }
+  void give(WorkMesh&& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    free_.push_back(std::move(m));
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<WorkMesh> free_;
+};
+
+template <class T>
+void copy_into(std::vector<T>& dst, const std::vector<T>& src) {
+  dst.assign(src.begin(), src.end());  // keeps dst's capacity
+}
+
+TaskResult run_task(Pending item, const WorkMesh& base, const MeshOptions& options, double diagonal, MeshPool& pool) {
   TaskResult r;
   try {
-    r.local.pts = base.pts;
-    r.local.spacing = base.spacing;
-    r.local.fixed = base.fixed;
-    r.local.ideal_valence = base.ideal_valence;
-    r.local.valence = base.valence;
+    r.local = pool.take();
+    copy_into(r.local.pts, base.pts);
+    copy_into(r.local.spacing, base.spacing);
+    copy_into(r.local.fixed, base.fixed);
+    copy_into(r.local.ideal_valence, base.ideal_valence);
+    copy_into(r.local.valence, base.valence);
+    r.local.quads.clear();
     r.local.clearance = base.clearance;
     r.local.size_sources = base.size_sources;
     std::vector<Pending> stack;
@@ -138,12 +169,29 @@ TaskResult run_task(Pending item, const WorkMesh& base, const MeshOptions& optio
   return r;
 }
 
+// Makes room for `needed` items: at least twice the capacity, or `expect`.
+template <class T>
+void reserve_more(std::vector<T>& v, std::size_t needed, std::size_t expect) {
+  if (v.capacity() < needed) v.reserve(std::max({needed, expect, 2 * v.capacity()}));
+}
+
 // Appends a task's nodes and quads to `work` (whose first `base` nodes are
-// the task's base).
-void merge(TaskResult& r, const WorkMesh& base_mesh, WorkMesh& work, SplitStats& stats) {
+// the task's base), then returns its mesh to the pool. `expect_nodes` and
+// `expect_quads` are what the whole mesh will probably need: reserved at
+// once, the arrays are not copied (and their pages not faulted in) again
+// and again as they grow.
+void merge(TaskResult& r, const WorkMesh& base_mesh, WorkMesh& work, SplitStats& stats, MeshPool& pool,
+           std::size_t expect_nodes, std::size_t expect_quads) {
   if (r.error) std::rethrow_exception(r.error);
   WorkMesh& l = r.local;
   const std::size_t base = base_mesh.size();
+  const std::size_t nodes = work.size() + (l.size() - base);
+  reserve_more(work.pts, nodes, expect_nodes);
+  reserve_more(work.spacing, nodes, expect_nodes);
+  reserve_more(work.fixed, nodes, expect_nodes);
+  reserve_more(work.ideal_valence, nodes, expect_nodes);
+  reserve_more(work.valence, nodes, expect_nodes);
+  reserve_more(work.quads, work.quads.size() + l.quads.size(), expect_quads);
   const NodeId offset = static_cast<NodeId>(work.size()) - static_cast<NodeId>(base);
   const NodeId nbase = static_cast<NodeId>(base);
   for (std::size_t v = 0; v < base; ++v) work.valence[v] += l.valence[v] - base_mesh.valence[v];
@@ -160,6 +208,7 @@ void merge(TaskResult& r, const WorkMesh& base_mesh, WorkMesh& work, SplitStats&
   stats.splits += r.stats.splits;
   stats.six_node += r.stats.six_node;
   stats.fallbacks += r.stats.fallbacks;
+  pool.give(std::move(r.local));
   r = TaskResult{};
 }
 
@@ -199,10 +248,28 @@ SplitStats split_all(std::vector<Walk> loops, WorkMesh& work, const MeshOptions&
   // others; their results are appended in task order.
   const WorkMesh frozen = work;  // small: the input nodes and the first lines' nodes
   const int threads = thread_count(options.threads, tasks.size());
+  MeshPool meshes;
+  // After the first task, the whole mesh is expected to need what it made
+  // times the tasks' sum of squared loop sizes over its own (quads grow
+  // with the area), with a margin (at most 16 times the first task per task). Reserved at
+  // once, the arrays are not copied again and again as they grow; untouched
+  // reserved memory costs no physical memory.
+  double task_square_sum = 0.0;
+  for (const Pending& t : tasks) task_square_sum += static_cast<double>(t.walk.size()) * static_cast<double>(t.walk.size());
+  const double first_square = static_cast<double>(tasks.front().walk.size()) * static_cast<double>(tasks.front().walk.size());
+  std::size_t expect_nodes = 0, expect_quads = 0;
+  auto merge_next = [&](TaskResult& r, std::size_t i) {
+    merge(r, frozen, work, stats, meshes, expect_nodes, expect_quads);
+    if (i == 0) {
+      const double scale = std::min(16.0 * static_cast<double>(tasks.size()), 1.1 * task_square_sum / first_square);
+      expect_nodes = frozen.size() + static_cast<std::size_t>(scale * static_cast<double>(work.size() - frozen.size()));
+      expect_quads = static_cast<std::size_t>(scale * static_cast<double>(work.quads.size()));
+    }
+  };
   if (threads <= 1) {
-    for (Pending& t : tasks) {
-      TaskResult r = run_task(std::move(t), frozen, options, diagonal);
-      merge(r, frozen, work, stats);
+    for (std::size_t i = 0; i < tasks.size(); ++i) {
+      TaskResult r = run_task(std::move(tasks[i]), frozen, options, diagonal, meshes);
+      merge_next(r, i);
     }
     return stats;
   }
@@ -217,7 +284,7 @@ SplitStats split_all(std::vector<Walk> loops, WorkMesh& work, const MeshOptions&
     for (;;) {
       const std::size_t i = next.fetch_add(1);
       if (i >= tasks.size() || stop.load()) return;
-      TaskResult r = run_task(std::move(tasks[i]), frozen, options, diagonal);
+      TaskResult r = run_task(std::move(tasks[i]), frozen, options, diagonal, meshes);
       {
         std::lock_guard<std::mutex> lock(mutex);
         results[i] = std::move(r);
@@ -238,7 +305,7 @@ SplitStats split_all(std::vector<Walk> loops, WorkMesh& work, const MeshOptions&
       results[i].reset();
     }
     try {
-      merge(r, frozen, work, stats);
+      merge_next(r, i);
     } catch (...) {
       error = std::current_exception();
       stop.store(true);
