@@ -80,6 +80,7 @@ struct WalkGeometry {
   std::vector<double> theta;     // interior angle (0, 2pi]
   std::vector<double> prefix;    // prefix sums of shoelace terms (relative to p[0])
   std::vector<double> penalty;   // structure_penalty of the occurrence's node
+  double min_penalty = 0.0;      // the smallest of them
   double area2 = 0.0;            // twice the area
 
   void assign(const Walk& walk, const WorkMesh& work) {
@@ -103,6 +104,7 @@ struct WalkGeometry {
       penalty[k] = structure_penalty(work.valence[walk[k]], work.ideal_valence[walk[k]]);
     }
     area2 = prefix[n];
+    min_penalty = n > 0 ? *std::min_element(penalty.begin(), penalty.end()) : 0.0;
   }
 
   // Twice the area of the half a..b closed by the chord b->a.
@@ -196,11 +198,13 @@ class SplitSearch {
     // prunes far more pairs than that of the 8th or 32nd cheapest. It is
     // the first the longer list would validate, so if it is valid it is the
     // line that list would choose; only if not is the list built.
+    // Candidate lists in buffers reused by every search of this thread.
+    static thread_local std::vector<Scored> best, cands;
     if (mode == SplitSearchMode::Fast && n_ > kFastMin) {
-      const std::vector<Scored> best = fast_candidates(1);
+      fast_candidates(1, best);
       if (!best.empty())
         if (auto m = validate(best[0].a, best[0].b)) return SplitChoice{best[0].a, best[0].b, *m, best[0].cost};
-      std::vector<Scored> cands = fast_candidates(32);
+      fast_candidates(32, cands);
       for (const Scored& c : cands) {
         if (!best.empty() && c.a == best[0].a && c.b == best[0].b) continue;  // validated above
         if (auto m = validate(c.a, c.b)) return SplitChoice{c.a, c.b, *m, c.cost};
@@ -221,7 +225,7 @@ class SplitSearch {
       const std::size_t keep = pass == 0 ? 8 : std::size_t{1} << 30;
       const int stride = n_ > stride_cap_ ? (n_ + stride_cap_ - 1) / stride_cap_ : 1;
       if (pass == 0) {
-        const std::vector<Scored> best = best_candidates(1, stride);
+        best_candidates(1, stride, best);
         if (best.empty()) {
           pass = 1;  // no candidate under these rules at all
           continue;
@@ -229,7 +233,7 @@ class SplitSearch {
         if (auto m = validate(best[0].a, best[0].b)) return SplitChoice{best[0].a, best[0].b, *m, best[0].cost};
         rejected = best[0];
       }
-      std::vector<Scored> cands = best_candidates(keep, stride);
+      best_candidates(keep, stride, cands);
       std::sort(cands.begin(), cands.end());
       for (const Scored& c : cands) {
         if (pass <= 1 && c.a == rejected.a && c.b == rejected.b) continue;  // validated above, same rules
@@ -281,13 +285,14 @@ class SplitSearch {
   }
 
   // The best `keep` pairs (all of them if keep > 2^20) with ends on every
-  // stride-th node (and every node close to the first end).
-  std::vector<Scored> best_candidates(std::size_t keep, int stride) const {
+  // stride-th node (and every node close to the first end), into `all`
+  // (with a limit, from the worst of them to the best).
+  void best_candidates(std::size_t keep, int stride, std::vector<Scored>& all) const {
     // Max-heap of the best `keep` (the std::priority_queue operations on a
     // buffer reused across searches).
     static thread_local std::vector<Scored> heap;
     heap.clear();
-    std::vector<Scored> all;
+    all.clear();
     const bool limited = keep <= (std::size_t{1} << 20);
     auto score = [&](int a, int b) {
       const bool bounded = limited && heap.size() == keep;
@@ -313,6 +318,12 @@ class SplitSearch {
     for (int a = 0; a + half < n_ && half > 0; ++a)
       if (!(a == 0 && a + half == n_ - 1)) score(a, a + half);
     for (int a = 0; a < n_; a += stride) {
+      // No pair from a can beat the bound if its structure term alone,
+      // with the cheapest other end, does not (the same rounded terms as in
+      // cost(), so nothing that cost() would keep is skipped).
+      if (limited && heap.size() == keep &&
+          w_.structure * ((g_.penalty[a] + g_.min_penalty) / 200.0) > heap.front().cost)
+        continue;
       for (int b = a + 2; b < n_; b += (b - a < 2 * stride ? 1 : stride)) {
         if (a == 0 && b == n_ - 1) continue;
         if (b - a == half) continue;  // scored first
@@ -325,7 +336,6 @@ class SplitSearch {
       all.push_back(heap.back());
       heap.pop_back();
     }
-    return all;
   }
 
   // Occurrences a, b (any integers, taken modulo n) as an ordered pair
@@ -340,12 +350,13 @@ class SplitSearch {
   // Coarse-to-fine candidates: the best kSeeds pairs on a coarse stride,
   // each improved by moving its ends by +-h (h halving down to 1) while the
   // cost drops; returns the best `keep` distinct pairs seen, by cost.
-  std::vector<Scored> fast_candidates(std::size_t keep) const {
+  void fast_candidates(std::size_t keep, std::vector<Scored>& top) const {
     const int s = (n_ + kCoarse - 1) / kCoarse;
-    const std::vector<Scored> seeds = best_candidates(kSeeds, s);
+    static thread_local std::vector<Scored> seeds;
+    best_candidates(kSeeds, s, seeds);
     // The best `keep` distinct pairs seen, sorted (equal pairs have equal
     // scores, so a duplicate is found next to where it would go).
-    std::vector<Scored> top;
+    top.clear();
     top.reserve(keep + 1);
     static thread_local CostMemo memo;
     memo.start(n_);
@@ -381,7 +392,6 @@ class SplitSearch {
         if (h == 1) break;
       }
     }
-    return top;
   }
 
   bool crosses_nothing(int a, int b) {
