@@ -2,6 +2,8 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <initializer_list>
 
 #include "geometry/convex_quad.hpp"
@@ -205,6 +207,48 @@ bool six_node_loop_resolvable(const std::array<Point, 6>& p, double clearance, d
     if (best && best->min_quality > min_quality) return true;
   }
   return false;
+}
+
+}  // namespace quadsplit::detail
+
+namespace quadsplit::detail {
+namespace {
+
+struct CachedPatch {
+  bool used = false;
+  std::array<Point, 6> p{};
+  double clearance = 0.0;
+  std::optional<SixNodePatch> patch;
+};
+
+std::uint64_t bits(double v) {
+  std::uint64_t b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+
+bool same_key(const CachedPatch& c, const std::array<Point, 6>& p, double clearance) {
+  if (bits(c.clearance) != bits(clearance)) return false;
+  for (int i = 0; i < 6; ++i)
+    if (bits(c.p[i].x) != bits(p[i].x) || bits(c.p[i].y) != bits(p[i].y)) return false;
+  return true;
+}
+
+}  // namespace
+
+const std::optional<SixNodePatch>& resolve_six_node_loop_cached(const std::array<Point, 6>& p, double clearance) {
+  constexpr std::size_t kEntries = 64;  // direct-mapped
+  static thread_local std::array<CachedPatch, kEntries> cache;
+  std::uint64_t h = bits(clearance);
+  for (const Point& q : p) h = (h ^ bits(q.x) ^ (bits(q.y) * 0x9E3779B97F4A7C15ull)) * 0xFF51AFD7ED558CCDull;
+  CachedPatch& slot = cache[(h >> 40) % kEntries];
+  if (!slot.used || !same_key(slot, p, clearance)) {
+    slot.used = true;
+    slot.p = p;
+    slot.clearance = clearance;
+    slot.patch = resolve_six_node_loop(p, clearance);
+  }
+  return slot.patch;
 }
 
 }  // namespace quadsplit::detail

@@ -53,3 +53,15 @@ std::optional<SixNodePatch> resolve_six_node_loop(const std::array<Point, 6>& p,
 bool six_node_loop_resolvable(const std::array<Point, 6>& p, double clearance, double min_quality);
 
 }  // namespace quadsplit::detail
+
+namespace quadsplit::detail {
+
+/// resolve_six_node_loop with a small per-thread memory of its last
+/// results: a split search that validates a line whose half is a 6-node loop
+/// of existing nodes resolves that half, and when the half itself is meshed
+/// its patch is found here instead of being searched again. Keyed by the
+/// exact points and clearance, so the result is always what
+/// resolve_six_node_loop(p, clearance) returns.
+const std::optional<SixNodePatch>& resolve_six_node_loop_cached(const std::array<Point, 6>& p, double clearance);
+
+}  // namespace quadsplit::detail

@@ -473,6 +473,13 @@ class SplitSearch {
       return strictly_convex(pts[0], pts[1], pts[2], pts[3]) &&
              scaled_jacobian({pts[0], pts[1], pts[2], pts[3]}) > min_half_quality_ &&
              quad_clearance(pts[0], pts[1], pts[2], pts[3]) > work_.clearance;
+    if (m == 0) {
+      // The half is a loop of existing nodes, in the order it will have as
+      // a walk: resolve it in full, so that meshing it later finds the patch
+      // (resolvable means exactly that its best patch beats the minimum).
+      const std::optional<SixNodePatch>& patch = resolve_six_node_loop_cached(pts, work_.clearance);
+      return patch && patch->min_quality > min_half_quality_;
+    }
     return six_node_loop_resolvable(pts, work_.clearance, min_half_quality_);
   }
 
