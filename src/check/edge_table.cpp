@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/work_mesh.hpp"
+
 namespace quadsplit::detail::checking {
 namespace {
 
@@ -38,37 +40,53 @@ EdgeTable::EdgeTable(const QuadMesh& mesh, const std::vector<bool>& usable_quad)
   // Sorted by (key, quad) in linear time: a counting sort by the lower node
   // (quads are visited in order, so each bucket is in quad order), then an
   // insertion sort by the higher node inside each bucket (a node has a few
-  // edges, and the sort is stable).
+  // edges, and the sort is stable). A bucket entry is 8 bytes (the higher
+  // node; the quad and direction), so that 4 sides per quad stay cheap to
+  // write and to page in.
+  struct Side {
+    std::uint32_t hi;
+    std::uint32_t quad_dir;  // quad << 1 | forward
+  };
   std::vector<std::uint32_t> start(mesh.nodes.size() + 1, 0);
   for_each_side(mesh, usable_quad, [&](const QuadSide& side) { ++start[(side.key >> 32) + 1]; });
   for (std::size_t v = 0; v < mesh.nodes.size(); ++v) start[v + 1] += start[v];
-  std::vector<QuadSide> sides(start.back());
+  std::vector<Side> sides;
+  sides.reserve(start.back());
+  hint_huge_pages(sides);
+  sides.resize(start.back());
   {
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for_each_side(mesh, usable_quad, [&](const QuadSide& side) { sides[fill[side.key >> 32]++] = side; });
+    for_each_side(mesh, usable_quad, [&](const QuadSide& side) {
+      sides[fill[side.key >> 32]++] = Side{static_cast<std::uint32_t>(side.key & 0xffffffffu),
+                                           (static_cast<std::uint32_t>(side.quad) << 1) | (side.forward ? 1u : 0u)};
+    });
   }
-  for (std::size_t v = 0; v < mesh.nodes.size(); ++v)
+  std::size_t distinct = 0;
+  for (std::size_t v = 0; v < mesh.nodes.size(); ++v) {
     for (std::uint32_t i = start[v] + 1; i < start[v + 1]; ++i) {
-      const QuadSide moving = sides[i];
+      const Side moving = sides[i];
       std::uint32_t j = i;
-      for (; j > start[v] && sides[j - 1].key > moving.key; --j) sides[j] = sides[j - 1];
+      for (; j > start[v] && sides[j - 1].hi > moving.hi; --j) sides[j] = sides[j - 1];
       sides[j] = moving;
     }
-  std::size_t distinct = 0;
-  for (std::size_t i = 0; i < sides.size(); ++i) distinct += i == 0 || sides[i].key != sides[i - 1].key;
+    for (std::uint32_t i = start[v]; i < start[v + 1]; ++i) distinct += i == start[v] || sides[i].hi != sides[i - 1].hi;
+  }
   edges_.reserve(distinct);
-  for (std::size_t i = 0; i < sides.size();) {
-    EdgeRecord record;
-    record.lo = static_cast<std::int32_t>(sides[i].key >> 32);
-    record.hi = static_cast<std::int32_t>(sides[i].key & 0xffffffffu);
-    record.first_quad = sides[i].quad;
-    std::size_t j = i;
-    for (; j < sides.size() && sides[j].key == sides[i].key; ++j) {
-      ++record.uses;
-      if (sides[j].forward) ++record.forward;
+  hint_huge_pages(edges_);
+  for (std::size_t v = 0; v < mesh.nodes.size(); ++v) {
+    for (std::uint32_t i = start[v]; i < start[v + 1];) {
+      EdgeRecord record;
+      record.lo = static_cast<std::int32_t>(v);
+      record.hi = static_cast<std::int32_t>(sides[i].hi);
+      record.first_quad = static_cast<std::int32_t>(sides[i].quad_dir >> 1);
+      std::uint32_t j = i;
+      for (; j < start[v + 1] && sides[j].hi == sides[i].hi; ++j) {
+        ++record.uses;
+        record.forward += static_cast<std::int32_t>(sides[j].quad_dir & 1u);
+      }
+      edges_.push_back(record);
+      i = j;
     }
-    edges_.push_back(record);
-    i = j;
   }
 }
 

@@ -14,6 +14,7 @@
 #include "check/edge_table.hpp"
 #include "check/node_grid.hpp"
 #include "check/problem_log.hpp"
+#include "core/work_mesh.hpp"
 #include "geometry/predicates.hpp"
 #include "quadsplit/check.hpp"
 
@@ -86,7 +87,7 @@ double twice_quad_area(const QuadMesh& mesh, std::size_t q) {
 /// What the mesh-only checks learn and the domain checks reuse.
 struct MeshFacts {
   std::vector<bool> usable_quad;            ///< four distinct valid indices, finite corners
-  std::vector<std::int32_t> sorted_nodes;   ///< finite nodes sorted by (x, y)
+  std::vector<std::uint64_t> nodes_by_hash;  ///< finite nodes by coordinate hash (nodes_by_coordinate_hash)
   std::optional<EdgeTable> edges;
 };
 
@@ -190,57 +191,71 @@ void check_unused_nodes(const QuadMesh& mesh, ProblemLog& log) {
   }
 }
 
-/// A finite double as an unsigned key of the same order (-0 and +0 equal,
-/// as coordinate_less has them).
-std::uint64_t order_key(double v) {
-  std::uint64_t u;
-  const double w = v == 0.0 ? 0.0 : v;
-  std::memcpy(&u, &w, sizeof u);
-  return (u >> 63) != 0 ? ~u : u | (std::uint64_t{1} << 63);
+// Finite nodes as (hash of the coordinates << 32 | node), sorted: nodes of
+// equal coordinates are neighbours (in node order), found in linear time by
+// a stable LSD radix sort of the 32-bit hash in two 16-bit digits. Far less
+// memory traffic than sorting by (x, y) itself, which needs 8 such passes
+// over 24-byte items.
+std::uint32_t coordinate_hash(const Point& p) {
+  std::uint64_t x, y;
+  const double px = p.x == 0.0 ? 0.0 : p.x, py = p.y == 0.0 ? 0.0 : p.y;  // -0 == +0
+  std::memcpy(&x, &px, sizeof x);
+  std::memcpy(&y, &py, sizeof y);
+  std::uint64_t h = (x * 0x9E3779B97F4A7C15ull) ^ (y + 0x632BE59BD9B4E019ull + (x >> 29));
+  h ^= h >> 32;
+  h *= 0xD6E8FEB86659FD93ull;
+  h ^= h >> 32;
+  h *= 0xD6E8FEB86659FD93ull;
+  return static_cast<std::uint32_t>(h >> 32);
 }
 
-std::vector<std::int32_t> nodes_sorted_by_coordinates(const QuadMesh& mesh) {
-  // The order of coordinate_less, by a stable LSD radix sort of (x, y) keys
-  // in 16-bit digits (y's first, then x's), skipping digits all keys share:
-  // linear, and no random access to the nodes while sorting.
-  struct Item {
-    std::uint64_t kx, ky;
-    std::int32_t node;
-  };
-  std::vector<Item> items, spare;
+std::vector<std::uint64_t> nodes_by_coordinate_hash(const QuadMesh& mesh) {
+  std::vector<std::uint64_t> items, spare;
   items.reserve(mesh.nodes.size());
+  detail::hint_huge_pages(items);
   for (std::size_t i = 0; i < mesh.nodes.size(); ++i) {
     const Point& p = mesh.nodes[i];
-    if (finite(p)) items.push_back({order_key(p.x), order_key(p.y), static_cast<std::int32_t>(i)});
+    if (finite(p)) items.push_back((std::uint64_t{coordinate_hash(p)} << 32) | static_cast<std::uint32_t>(i));
   }
+  spare.reserve(items.size());
+  detail::hint_huge_pages(spare);
   spare.resize(items.size());
   std::vector<std::uint32_t> count(std::size_t{1} << 16);
-  for (int pass = 0; pass < 8; ++pass) {
-    const int shift = 16 * (pass % 4);
-    auto digit = [&](const Item& it) { return static_cast<std::size_t>(((pass < 4 ? it.ky : it.kx) >> shift) & 0xffffu); };
+  for (int shift : {32, 48}) {
+    auto digit = [&](std::uint64_t it) { return static_cast<std::size_t>((it >> shift) & 0xffffu); };
     std::fill(count.begin(), count.end(), 0u);
-    for (const Item& it : items) ++count[digit(it)];
-    if (!items.empty() && count[digit(items[0])] == items.size()) continue;  // one digit: order unchanged
+    for (std::uint64_t it : items) ++count[digit(it)];
     std::uint32_t sum = 0;
     for (std::uint32_t& c : count) {
       const std::uint32_t here = c;
       c = sum;
       sum += here;
     }
-    for (const Item& it : items) spare[count[digit(it)]++] = it;
+    for (std::uint64_t it : items) spare[count[digit(it)]++] = it;
     items.swap(spare);
   }
-  std::vector<std::int32_t> order(items.size());
-  for (std::size_t k = 0; k < items.size(); ++k) order[k] = items[k].node;
-  return order;
+  return items;
 }
 
-void check_duplicate_nodes(const QuadMesh& mesh, const std::vector<std::int32_t>& sorted, ProblemLog& log) {
-  for (std::size_t k = 1; k < sorted.size(); ++k) {
-    if (mesh.nodes[sorted[k - 1]] == mesh.nodes[sorted[k]]) {
-      log.add("duplicate node coordinates",
-              node_text(mesh, sorted[k]) + " equals node " + std::to_string(sorted[k - 1]));
+std::int32_t item_node(std::uint64_t item) { return static_cast<std::int32_t>(item & 0xffffffffu); }
+std::uint32_t item_hash(std::uint64_t item) { return static_cast<std::uint32_t>(item >> 32); }
+
+void check_duplicate_nodes(const QuadMesh& mesh, const std::vector<std::uint64_t>& by_hash, ProblemLog& log) {
+  std::vector<std::int32_t> run;
+  for (std::size_t k = 0; k < by_hash.size();) {
+    std::size_t end = k + 1;
+    while (end < by_hash.size() && item_hash(by_hash[end]) == item_hash(by_hash[k])) ++end;
+    if (end - k > 1) {
+      // Equal hashes: equal coordinates (or a rare collision) in node order.
+      run.clear();
+      for (std::size_t i = k; i < end; ++i) run.push_back(item_node(by_hash[i]));
+      std::stable_sort(run.begin(), run.end(),
+                       [&](std::int32_t a, std::int32_t b) { return coordinate_less(mesh.nodes[a], mesh.nodes[b]); });
+      for (std::size_t i = 1; i < run.size(); ++i)
+        if (mesh.nodes[run[i - 1]] == mesh.nodes[run[i]])
+          log.add("duplicate node coordinates", node_text(mesh, run[i]) + " equals node " + std::to_string(run[i - 1]));
     }
+    k = end;
   }
 }
 
@@ -301,8 +316,8 @@ MeshFacts check_mesh_alone(const QuadMesh& mesh, ProblemLog& log) {
   check_edge_uses(*facts.edges, log);
   check_hanging_nodes(mesh, *facts.edges, log);
   check_unused_nodes(mesh, log);
-  facts.sorted_nodes = nodes_sorted_by_coordinates(mesh);
-  check_duplicate_nodes(mesh, facts.sorted_nodes, log);
+  facts.nodes_by_hash = nodes_by_coordinate_hash(mesh);
+  check_duplicate_nodes(mesh, facts.nodes_by_hash, log);
   check_boundary_edges(mesh, *facts.edges, log);
   check_leader_edges(mesh, *facts.edges, log);
   return facts;
@@ -310,12 +325,14 @@ MeshFacts check_mesh_alone(const QuadMesh& mesh, ProblemLog& log) {
 
 // ---- checks against the domain --------------------------------------------
 
-/// The mesh node with exactly the coordinates of p, if any.
-std::optional<std::int32_t> find_node(const QuadMesh& mesh, const std::vector<std::int32_t>& sorted, const Point& p) {
-  const auto it = std::lower_bound(sorted.begin(), sorted.end(), p,
-                                   [&](std::int32_t i, const Point& q) { return coordinate_less(mesh.nodes[i], q); });
-  if (it == sorted.end() || !(mesh.nodes[*it] == p)) return std::nullopt;
-  return *it;
+/// The lowest-numbered mesh node with exactly the coordinates of p, if any.
+std::optional<std::int32_t> find_node(const QuadMesh& mesh, const std::vector<std::uint64_t>& by_hash, const Point& p) {
+  if (!finite(p)) return std::nullopt;
+  const std::uint32_t h = coordinate_hash(p);
+  for (auto it = std::lower_bound(by_hash.begin(), by_hash.end(), std::uint64_t{h} << 32);
+       it != by_hash.end() && item_hash(*it) == h; ++it)
+    if (mesh.nodes[item_node(*it)] == p) return item_node(*it);
+  return std::nullopt;
 }
 
 /// Mesh nodes of a chain of domain nodes (nullopt where there is none, reported).
@@ -325,7 +342,7 @@ std::vector<std::optional<std::int32_t>> match_chain(const QuadMesh& mesh, const
   std::vector<std::optional<std::int32_t>> matched;
   matched.reserve(chain.size());
   for (std::size_t k = 0; k < chain.size(); ++k) {
-    matched.push_back(find_node(mesh, facts.sorted_nodes, chain[k]));
+    matched.push_back(find_node(mesh, facts.nodes_by_hash, chain[k]));
     if (!matched.back()) {
       log.add("domain node not in the mesh", where + " node " + std::to_string(k) + " " + point_text(chain[k]));
     }
