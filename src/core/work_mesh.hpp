@@ -2,12 +2,25 @@
 // The mesh under construction, shared by the stages: flat arrays indexed by node id.
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
 #include "quadsplit/domain.hpp"
 
 namespace quadsplit::detail {
+
+/// Asks the kernel to back the untouched 2 MB-aligned part of [data, data +
+/// bytes) with transparent huge pages (Linux, madvise mode): arrays of 10^6
+/// nodes or quads are tens of MB, and faulting them in 4 KB pages costs more
+/// than filling them. A hint only: nothing changes if it is refused.
+void hint_huge_pages(const void* data, std::size_t bytes);
+
+/// The same for a vector's whole capacity.
+template <class T>
+void hint_huge_pages(const std::vector<T>& v) {
+  hint_huge_pages(v.data(), v.capacity() * sizeof(T));
+}
 
 using NodeId = std::int32_t;
 using Quad = std::array<NodeId, 4>;

@@ -172,7 +172,9 @@ TaskResult run_task(Pending item, const WorkMesh& base, const MeshOptions& optio
 // Makes room for `needed` items: at least twice the capacity, or `expect`.
 template <class T>
 void reserve_more(std::vector<T>& v, std::size_t needed, std::size_t expect) {
-  if (v.capacity() < needed) v.reserve(std::max({needed, expect, 2 * v.capacity()}));
+  if (v.capacity() >= needed) return;
+  v.reserve(std::max({needed, expect, 2 * v.capacity()}));
+  hint_huge_pages(v);
 }
 
 // Appends a task's nodes and quads to `work` (whose first `base` nodes are
