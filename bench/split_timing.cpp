@@ -1,5 +1,5 @@
-// CPU and wall time of the splitting stage alone (domain preparation, then
-// split_all) on a .poly or .json domain, for 1 and 2 threads:
+// CPU and wall time of the meshing stage (domain preparation, then split_all:
+// the report's time_s.mesh) on a .poly or .json domain, for 1 and 2 threads:
 //   build/bench/quadsplit_split_timing INPUT.poly [repeats] [threads...]
 // Prints, per thread count, the best wall and CPU (user + system of the whole
 // process) seconds over the repeats, the quads, and a hash of the nodes and
@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
   for (int t : threads) {
     quadsplit::MeshOptions o;
     o.threads = t;
-    double best_wall = INFINITY, best_cpu = INFINITY;
+    double best_wall = INFINITY, best_cpu = INFINITY, best_prep = INFINITY;
     std::size_t quads = 0;
     std::uint64_t h = 0;
     for (int r = 0; r < repeats; ++r) {
@@ -72,16 +72,19 @@ int main(int argc, char** argv) {
       const auto w0 = std::chrono::steady_clock::now();
       quadsplit::detail::WorkMesh work;
       const quadsplit::detail::PreparedDomain prep = quadsplit::detail::prepare_domain(d, work);
+      const double prep_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
       quadsplit::detail::split_all(prep.loops, work, o, prep.diagonal);
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+      best_prep = std::min(best_prep, prep_wall);
       best_cpu = std::min(best_cpu, cpu_seconds() - c0);
       best_wall = std::min(best_wall, wall);
       quads = work.quads.size();
       h = hash_mesh(work);
     }
     if (t == threads.front()) cpu1 = best_cpu, wall1 = best_wall;
-    std::printf("threads %d: split %.3f s wall (x%.2f), %.3f s cpu (x%.2f), %zu quads, hash %016llx\n", t, best_wall,
-                wall1 / best_wall, best_cpu, cpu1 / best_cpu, quads, static_cast<unsigned long long>(h));
+    std::printf("threads %d: prepare + split %.3f s wall (x%.2f; prepare %.3f s), %.3f s cpu (x%.2f), %zu quads, hash %016llx\n",
+                t, best_wall, wall1 / best_wall, best_prep, best_cpu, cpu1 / best_cpu, quads,
+                static_cast<unsigned long long>(h));
   }
   return 0;
 }
