@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include "geometry/convex_quad.hpp"
 #include "core/line_nodes.hpp"
@@ -71,6 +72,34 @@ double wrap_positive(double t) {
   return t;
 }
 
+// std::atan2(y, x) remembered for the last vectors seen (per thread): a
+// walk's edges are mostly its parent walk's, and a regular mesh repeats the
+// same edge vectors, so most walks need few new arc tangents. Keyed by the
+// exact arguments, so the value is always atan2's own.
+class Atan2Cache {
+ public:
+  double operator()(double y, double x) {
+    std::uint64_t by, bx;
+    std::memcpy(&by, &y, sizeof by);
+    std::memcpy(&bx, &x, sizeof bx);
+    std::uint64_t h = (by * 0x9E3779B97F4A7C15ull) ^ (bx + (by >> 31));
+    h *= 0xD6E8FEB86659FD93ull;
+    Entry& e = entries_[(h >> 52) & (kEntries - 1)];
+    if (e.used && e.y == by && e.x == bx) return e.value;
+    e = Entry{by, bx, std::atan2(y, x), true};
+    return e.value;
+  }
+
+ private:
+  static constexpr std::size_t kEntries = 4096;
+  struct Entry {
+    std::uint64_t y = 0, x = 0;
+    double value = 0.0;
+    bool used = false;
+  };
+  std::array<Entry, kEntries> entries_{};
+};
+
 // Per-occurrence geometry of a walk, for O(1) cost evaluation of any pair.
 // One instance per thread is reused by every search (find_split is not
 // re-entrant), so a search allocates nothing once the buffers have grown.
@@ -92,11 +121,12 @@ struct WalkGeometry {
     penalty.resize(n);
     prefix.assign(n + 1, 0.0);
     const Point o = p[0];
+    static thread_local Atan2Cache atan2_of;
     for (std::size_t k = 0; k < n; ++k) {
       const Point& a = p[(k + n - 1) % n];
       const Point& b = p[(k + 1) % n];
-      dir_next[k] = std::atan2(b.y - p[k].y, b.x - p[k].x);
-      double t = std::atan2(a.y - p[k].y, a.x - p[k].x) - dir_next[k];
+      dir_next[k] = atan2_of(b.y - p[k].y, b.x - p[k].x);
+      double t = atan2_of(a.y - p[k].y, a.x - p[k].x) - dir_next[k];
       while (t <= 0) t += kTwoPi;
       while (t > kTwoPi) t -= kTwoPi;
       theta[k] = t;
@@ -341,8 +371,14 @@ class SplitSearch {
   // Occurrences a, b (any integers, taken modulo n) as an ordered pair
   // a < b that the cost accepts as a candidate, or false.
   bool normalize(int& a, int& b) const {
-    a = ((a % n_) + n_) % n_;
-    b = ((b % n_) + n_) % n_;
+    // The moves are shorter than the walk, so one wrap suffices (no division).
+    auto wrap = [&](int& k) {
+      if (k < 0) k += n_;
+      else if (k >= n_) k -= n_;
+      if (k < 0 || k >= n_) k = ((k % n_) + n_) % n_;
+    };
+    wrap(a);
+    wrap(b);
     if (a > b) std::swap(a, b);
     return b - a >= 2 && !(a == 0 && b == n_ - 1);
   }
