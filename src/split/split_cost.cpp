@@ -19,13 +19,6 @@ double angle_term(double alpha1, double alpha2, double alpha3, double alpha4, co
   return angle_term_ramp(alpha1, alpha2, alpha3, alpha4, ramp_radians(w.ramp_start), ramp_radians(w.ramp_end));
 }
 
-double structure_penalty(int valence, int ideal_valence) {
-  const int delta = valence + 1 - ideal_valence;
-  if (delta <= 0) return 4.0;
-  if (delta == 1) return 36.0;
-  return 36.0 * delta * delta;
-}
-
 double structure_term(int valence_a, int ideal_a, int valence_b, int ideal_b) {
   return (structure_penalty(valence_a, ideal_a) + structure_penalty(valence_b, ideal_b)) / 200.0;
 }

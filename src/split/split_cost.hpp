@@ -54,7 +54,12 @@ double angle_term(double alpha1, double alpha2, double alpha3, double alpha4, co
 
 /// Penalty for giving a node one more edge: with delta = (valence + 1) -
 /// ideal valence, 4 if delta <= 0, 36 if delta == 1, 36 delta^2 beyond.
-double structure_penalty(int valence, int ideal_valence);
+inline double structure_penalty(int valence, int ideal_valence) {
+  const int delta = valence + 1 - ideal_valence;
+  if (delta <= 0) return 4.0;
+  if (delta == 1) return 36.0;
+  return 36.0 * delta * delta;
+}
 
 /// sigma: (penalty at one end + penalty at the other) / 200.
 double structure_term(int valence_a, int ideal_a, int valence_b, int ideal_b);

@@ -123,8 +123,8 @@ struct WalkGeometry {
     const Point o = p[0];
     static thread_local Atan2Cache atan2_of;
     for (std::size_t k = 0; k < n; ++k) {
-      const Point& a = p[(k + n - 1) % n];
-      const Point& b = p[(k + 1) % n];
+      const Point& a = p[k == 0 ? n - 1 : k - 1];
+      const Point& b = p[k + 1 == n ? 0 : k + 1];
       dir_next[k] = atan2_of(b.y - p[k].y, b.x - p[k].x);
       double t = atan2_of(a.y - p[k].y, a.x - p[k].x) - dir_next[k];
       while (t <= 0) t += kTwoPi;
@@ -445,7 +445,7 @@ class SplitSearch {
     const double box_x0 = std::min(pa.x, pb.x) - margin, box_x1 = std::max(pa.x, pb.x) + margin;
     const double box_y0 = std::min(pa.y, pb.y) - margin, box_y1 = std::max(pa.y, pb.y) + margin;
     auto test_edge = [&](int k) {
-      const int l = (k + 1) % n_;
+      const int l = k + 1 == n_ ? 0 : k + 1;
       if (k == a || l == a || k == b || l == b) return;
       const NodeId u = walk_[k], v = walk_[l];
       const bool su = u == na || u == nb, sv = v == na || v == nb;
@@ -482,7 +482,7 @@ class SplitSearch {
         hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
       }
       grid_.emplace(lo, hi, static_cast<std::size_t>(n_));
-      for (int k = 0; k < n_; ++k) grid_->insert(k, g_.p[k], g_.p[(k + 1) % n_]);
+      for (int k = 0; k < n_; ++k) grid_->insert(k, g_.p[k], g_.p[k + 1 == n_ ? 0 : k + 1]);
     }
     grid_->query(pa, pb, [&](std::int32_t k) {
       if (ok) test_edge(k);
