@@ -357,6 +357,7 @@ class SplitSearch {
       for (int b = a + 2; b < n_; b += (b - a < 2 * stride ? 1 : stride)) {
         if (a == 0 && b == n_ - 1) continue;
         if (b - a == half) continue;  // scored first
+        if (!allow_corner_cuts_ && (b - a == 2 || n_ - (b - a) == 2)) continue;  // cost() would refuse it
         score(a, b);
       }
     }
