@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include "geometry/convex_quad.hpp"
 #include "core/line_nodes.hpp"
@@ -71,6 +72,34 @@ double wrap_positive(double t) {
   return t;
 }
 
+// std::atan2(y, x) remembered for the last vectors seen (per thread): a
+// walk's edges are mostly its parent walk's, and a regular mesh repeats the
+// same edge vectors, so most walks need few new arc tangents. Keyed by the
+// exact arguments, so the value is always atan2's own.
+class Atan2Cache {
+ public:
+  double operator()(double y, double x) {
+    std::uint64_t by, bx;
+    std::memcpy(&by, &y, sizeof by);
+    std::memcpy(&bx, &x, sizeof bx);
+    std::uint64_t h = (by * 0x9E3779B97F4A7C15ull) ^ (bx + (by >> 31));
+    h *= 0xD6E8FEB86659FD93ull;
+    Entry& e = entries_[(h >> 52) & (kEntries - 1)];
+    if (e.used && e.y == by && e.x == bx) return e.value;
+    e = Entry{by, bx, std::atan2(y, x), true};
+    return e.value;
+  }
+
+ private:
+  static constexpr std::size_t kEntries = 4096;
+  struct Entry {
+    std::uint64_t y = 0, x = 0;
+    double value = 0.0;
+    bool used = false;
+  };
+  std::array<Entry, kEntries> entries_{};
+};
+
 // Per-occurrence geometry of a walk, for O(1) cost evaluation of any pair.
 // One instance per thread is reused by every search (find_split is not
 // re-entrant), so a search allocates nothing once the buffers have grown.
@@ -80,6 +109,7 @@ struct WalkGeometry {
   std::vector<double> theta;     // interior angle (0, 2pi]
   std::vector<double> prefix;    // prefix sums of shoelace terms (relative to p[0])
   std::vector<double> penalty;   // structure_penalty of the occurrence's node
+  double min_penalty = 0.0;      // the smallest of them
   double area2 = 0.0;            // twice the area
 
   void assign(const Walk& walk, const WorkMesh& work) {
@@ -91,11 +121,12 @@ struct WalkGeometry {
     penalty.resize(n);
     prefix.assign(n + 1, 0.0);
     const Point o = p[0];
+    static thread_local Atan2Cache atan2_of;
     for (std::size_t k = 0; k < n; ++k) {
-      const Point& a = p[(k + n - 1) % n];
-      const Point& b = p[(k + 1) % n];
-      dir_next[k] = std::atan2(b.y - p[k].y, b.x - p[k].x);
-      double t = std::atan2(a.y - p[k].y, a.x - p[k].x) - dir_next[k];
+      const Point& a = p[k == 0 ? n - 1 : k - 1];
+      const Point& b = p[k + 1 == n ? 0 : k + 1];
+      dir_next[k] = atan2_of(b.y - p[k].y, b.x - p[k].x);
+      double t = atan2_of(a.y - p[k].y, a.x - p[k].x) - dir_next[k];
       while (t <= 0) t += kTwoPi;
       while (t > kTwoPi) t -= kTwoPi;
       theta[k] = t;
@@ -103,6 +134,7 @@ struct WalkGeometry {
       penalty[k] = structure_penalty(work.valence[walk[k]], work.ideal_valence[walk[k]]);
     }
     area2 = prefix[n];
+    min_penalty = n > 0 ? *std::min_element(penalty.begin(), penalty.end()) : 0.0;
   }
 
   // Twice the area of the half a..b closed by the chord b->a.
@@ -131,8 +163,12 @@ struct Scored {
 // a search clears nothing; a pair that finds no slot is simply rescored.
 class CostMemo {
  public:
-  void start() {
+  // Starts a search of a loop of n nodes: a small loop sees few pairs, so
+  // it uses a part of the table that stays in the first-level cache.
+  void start(int n) {
     if (slots_.empty()) slots_.resize(kSlots);
+    mask_ = kSlots - 1;
+    while (mask_ > kMinSlots - 1 && mask_ + 1 > 16 * static_cast<std::size_t>(n)) mask_ >>= 1;
     if (++generation_ == 0) {  // wrapped: old stamps could look current
       for (Slot& s : slots_) s.generation = 0;
       generation_ = 1;
@@ -144,7 +180,7 @@ class CostMemo {
     std::size_t h = (static_cast<std::size_t>(a) * 0x9E3779B1u + static_cast<std::size_t>(b) * 0x85EBCA77u) >> 7;
     Slot* free_slot = nullptr;
     for (int probe = 0; probe < kProbes; ++probe, ++h) {
-      Slot& s = slots_[h & (kSlots - 1)];
+      Slot& s = slots_[h & mask_];
       if (s.generation != generation_) {
         free_slot = &s;
         break;
@@ -162,6 +198,7 @@ class CostMemo {
 
  private:
   static constexpr std::size_t kSlots = 4096;
+  static constexpr std::size_t kMinSlots = 512;
   static constexpr int kProbes = 8;
   struct Slot {
     std::uint32_t generation = 0;
@@ -170,18 +207,36 @@ class CostMemo {
   };
   std::vector<Slot> slots_;
   std::uint32_t generation_ = 0;
+  std::size_t mask_ = kSlots - 1;
 };
 
 class SplitSearch {
  public:
   SplitSearch(const Walk& walk, const WorkMesh& work, const CostWeights& w, double diagonal)
-      : walk_(walk), work_(work), w_(w), diagonal_(diagonal), g_(thread_geometry(walk, work)), n_(static_cast<int>(walk.size())) {}
+      : walk_(walk),
+        work_(work),
+        w_(w),
+        diagonal_(diagonal),
+        g_(thread_geometry(walk, work)),
+        n_(static_cast<int>(walk.size())),
+        ramp_start_(ramp_radians(w.ramp_start)),
+        ramp_end_(ramp_radians(w.ramp_end)) {}
 
   std::optional<SplitChoice> run(SplitSearchMode mode) {
     if (mode == SplitSearchMode::Exhaustive) stride_cap_ = 1 << 30;
+    // Each search first finds only the cheapest candidate, whose bound
+    // prunes far more pairs than that of the 8th or 32nd cheapest. It is
+    // the first the longer list would validate, so if it is valid it is the
+    // line that list would choose; only if not is the list built.
+    // Candidate lists in buffers reused by every search of this thread.
+    static thread_local std::vector<Scored> best, cands;
     if (mode == SplitSearchMode::Fast && n_ > kFastMin) {
-      std::vector<Scored> cands = fast_candidates(32);
+      fast_candidates(1, best);
+      if (!best.empty())
+        if (auto m = validate(best[0].a, best[0].b)) return SplitChoice{best[0].a, best[0].b, *m, best[0].cost};
+      fast_candidates(32, cands);
       for (const Scored& c : cands) {
+        if (!best.empty() && c.a == best[0].a && c.b == best[0].b) continue;  // validated above
         if (auto m = validate(c.a, c.b)) return SplitChoice{c.a, c.b, *m, c.cost};
       }
     }
@@ -189,6 +244,7 @@ class SplitSearch {
     // corner (a 3-node half needs three nodes on a short line: a dense,
     // badly shaped 4-1-1 patch); then halves of poor quality; last, thin
     // cuts (small angles, thin halves) rather than the fallback.
+    Scored rejected{0.0, -1, -1};
     for (int pass = 0; pass < 5; ++pass) {
       allow_corner_cuts_ = pass >= 2;
       min_half_quality_ = pass >= 3 ? 0.0 : kMinHalfQuality;
@@ -198,9 +254,19 @@ class SplitSearch {
       // the bound's pruning against re-running: the line chosen is the same.
       const std::size_t keep = pass == 0 ? 8 : std::size_t{1} << 30;
       const int stride = n_ > stride_cap_ ? (n_ + stride_cap_ - 1) / stride_cap_ : 1;
-      std::vector<Scored> cands = best_candidates(keep, stride);
+      if (pass == 0) {
+        best_candidates(1, stride, best);
+        if (best.empty()) {
+          pass = 1;  // no candidate under these rules at all
+          continue;
+        }
+        if (auto m = validate(best[0].a, best[0].b)) return SplitChoice{best[0].a, best[0].b, *m, best[0].cost};
+        rejected = best[0];
+      }
+      best_candidates(keep, stride, cands);
       std::sort(cands.begin(), cands.end());
       for (const Scored& c : cands) {
+        if (pass <= 1 && c.a == rejected.a && c.b == rejected.b) continue;  // validated above, same rules
         if (auto m = validate(c.a, c.b)) return SplitChoice{c.a, c.b, *m, c.cost};
       }
       if (pass == 0 && cands.size() < keep) pass = 1;  // the first pass already saw them all
@@ -239,7 +305,7 @@ class SplitSearch {
     if (!(alpha1 > min_angle_ && alpha1 < g_.theta[a] - min_angle_)) return INFINITY;
     const double alpha3 = wrap_positive(d + kPi - g_.dir_next[b]);
     if (!(alpha3 > min_angle_ && alpha3 < g_.theta[b] - min_angle_)) return INFINITY;
-    f += w_.angle * angle_term(alpha1, g_.theta[a] - alpha1, alpha3, g_.theta[b] - alpha3, w_);
+    f += w_.angle * angle_term_ramp(alpha1, g_.theta[a] - alpha1, alpha3, g_.theta[b] - alpha3, ramp_start_, ramp_end_);
     if (w_.node_error > 0.0) {
       const double want = wanted_edges(work_, na, nb) - 1.0;
       const int m = nodes_on_split(work_, na, nb, a, b, n_);
@@ -249,13 +315,14 @@ class SplitSearch {
   }
 
   // The best `keep` pairs (all of them if keep > 2^20) with ends on every
-  // stride-th node (and every node close to the first end).
-  std::vector<Scored> best_candidates(std::size_t keep, int stride) const {
+  // stride-th node (and every node close to the first end), into `all`
+  // (with a limit, from the worst of them to the best).
+  void best_candidates(std::size_t keep, int stride, std::vector<Scored>& all) const {
     // Max-heap of the best `keep` (the std::priority_queue operations on a
     // buffer reused across searches).
     static thread_local std::vector<Scored> heap;
     heap.clear();
-    std::vector<Scored> all;
+    all.clear();
     const bool limited = keep <= (std::size_t{1} << 20);
     auto score = [&](int a, int b) {
       const bool bounded = limited && heap.size() == keep;
@@ -281,9 +348,16 @@ class SplitSearch {
     for (int a = 0; a + half < n_ && half > 0; ++a)
       if (!(a == 0 && a + half == n_ - 1)) score(a, a + half);
     for (int a = 0; a < n_; a += stride) {
+      // No pair from a can beat the bound if its structure term alone,
+      // with the cheapest other end, does not (the same rounded terms as in
+      // cost(), so nothing that cost() would keep is skipped).
+      if (limited && heap.size() == keep &&
+          w_.structure * ((g_.penalty[a] + g_.min_penalty) / 200.0) > heap.front().cost)
+        continue;
       for (int b = a + 2; b < n_; b += (b - a < 2 * stride ? 1 : stride)) {
         if (a == 0 && b == n_ - 1) continue;
         if (b - a == half) continue;  // scored first
+        if (!allow_corner_cuts_ && (b - a == 2 || n_ - (b - a) == 2)) continue;  // cost() would refuse it
         score(a, b);
       }
     }
@@ -293,14 +367,19 @@ class SplitSearch {
       all.push_back(heap.back());
       heap.pop_back();
     }
-    return all;
   }
 
   // Occurrences a, b (any integers, taken modulo n) as an ordered pair
   // a < b that the cost accepts as a candidate, or false.
   bool normalize(int& a, int& b) const {
-    a = ((a % n_) + n_) % n_;
-    b = ((b % n_) + n_) % n_;
+    // The moves are shorter than the walk, so one wrap suffices (no division).
+    auto wrap = [&](int& k) {
+      if (k < 0) k += n_;
+      else if (k >= n_) k -= n_;
+      if (k < 0 || k >= n_) k = ((k % n_) + n_) % n_;
+    };
+    wrap(a);
+    wrap(b);
     if (a > b) std::swap(a, b);
     return b - a >= 2 && !(a == 0 && b == n_ - 1);
   }
@@ -308,15 +387,16 @@ class SplitSearch {
   // Coarse-to-fine candidates: the best kSeeds pairs on a coarse stride,
   // each improved by moving its ends by +-h (h halving down to 1) while the
   // cost drops; returns the best `keep` distinct pairs seen, by cost.
-  std::vector<Scored> fast_candidates(std::size_t keep) const {
+  void fast_candidates(std::size_t keep, std::vector<Scored>& top) const {
     const int s = (n_ + kCoarse - 1) / kCoarse;
-    const std::vector<Scored> seeds = best_candidates(kSeeds, s);
+    static thread_local std::vector<Scored> seeds;
+    best_candidates(kSeeds, s, seeds);
     // The best `keep` distinct pairs seen, sorted (equal pairs have equal
     // scores, so a duplicate is found next to where it would go).
-    std::vector<Scored> top;
+    top.clear();
     top.reserve(keep + 1);
     static thread_local CostMemo memo;
-    memo.start();
+    memo.start(n_);
     auto see = [&](const Scored& t) {
       if (top.size() == keep && !(t < top.back())) return;
       const auto at = std::lower_bound(top.begin(), top.end(), t);
@@ -349,7 +429,6 @@ class SplitSearch {
         if (h == 1) break;
       }
     }
-    return top;
   }
 
   bool crosses_nothing(int a, int b) {
@@ -367,7 +446,7 @@ class SplitSearch {
     const double box_x0 = std::min(pa.x, pb.x) - margin, box_x1 = std::max(pa.x, pb.x) + margin;
     const double box_y0 = std::min(pa.y, pb.y) - margin, box_y1 = std::max(pa.y, pb.y) + margin;
     auto test_edge = [&](int k) {
-      const int l = (k + 1) % n_;
+      const int l = k + 1 == n_ ? 0 : k + 1;
       if (k == a || l == a || k == b || l == b) return;
       const NodeId u = walk_[k], v = walk_[l];
       const bool su = u == na || u == nb, sv = v == na || v == nb;
@@ -404,7 +483,7 @@ class SplitSearch {
         hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
       }
       grid_.emplace(lo, hi, static_cast<std::size_t>(n_));
-      for (int k = 0; k < n_; ++k) grid_->insert(k, g_.p[k], g_.p[(k + 1) % n_]);
+      for (int k = 0; k < n_; ++k) grid_->insert(k, g_.p[k], g_.p[k + 1 == n_ ? 0 : k + 1]);
     }
     grid_->query(pa, pb, [&](std::int32_t k) {
       if (ok) test_edge(k);
@@ -431,6 +510,13 @@ class SplitSearch {
       return strictly_convex(pts[0], pts[1], pts[2], pts[3]) &&
              scaled_jacobian({pts[0], pts[1], pts[2], pts[3]}) > min_half_quality_ &&
              quad_clearance(pts[0], pts[1], pts[2], pts[3]) > work_.clearance;
+    if (m == 0) {
+      // The half is a loop of existing nodes, in the order it will have as
+      // a walk: resolve it in full, so that meshing it later finds the patch
+      // (resolvable means exactly that its best patch beats the minimum).
+      const std::optional<SixNodePatch>& patch = resolve_six_node_loop_cached(pts, work_.clearance);
+      return patch && patch->min_quality > min_half_quality_;
+    }
     return six_node_loop_resolvable(pts, work_.clearance, min_half_quality_);
   }
 
@@ -451,6 +537,7 @@ class SplitSearch {
   double diagonal_;
   const WalkGeometry& g_;
   int n_;
+  double ramp_start_, ramp_end_;  // the angle term's ramp in radians
   std::optional<SegmentGrid> grid_;
   int stride_cap_ = kFullSearch;
   bool allow_corner_cuts_ = false;
