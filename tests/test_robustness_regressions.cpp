@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "core/work_mesh.hpp"
 #include "quadsplit/quadsplit.hpp"
@@ -59,6 +60,38 @@ TEST(Regression, LoopClosedByRepeatingItsFirstNodeMeshes) {
   // An odd count stays an input error with the closing node repeated too.
   d.loops[0].nodes.insert(d.loops[0].nodes.begin() + 1, {0.5, 0});
   EXPECT_THROW(quadsplit::mesh(d), quadsplit::InputError);
+}
+
+}  // namespace
+
+namespace {
+
+// A strip 1 x w with 12 edges along each long side and 3 across each end
+// (stress thin_channel): a line from an end node to the opposite end wanted
+// 1 / (w / 3) edges (432 for w = 0.0069, 17,715 for a narrower strip), every
+// cell cut off later wanted 36 along it, and the mesh had about 3,000 quads
+// (100 us per quad); the narrowest ran for minutes. Lines finer than the
+// boundary they separate are now limited by it.
+quadsplit::Domain strip(double w, int along, int across) {
+  quadsplit::Domain d;
+  std::vector<quadsplit::Point> p;
+  for (int i = 0; i < along; ++i) p.push_back({static_cast<double>(i) / along, 0});
+  for (int i = 0; i < across; ++i) p.push_back({1, w * i / across});
+  for (int i = 0; i < along; ++i) p.push_back({1 - static_cast<double>(i) / along, w});
+  for (int i = 0; i < across; ++i) p.push_back({0, w - w * i / across});
+  d.loops.push_back({p, {}});
+  return d;
+}
+
+TEST(Regression, ThinStripLinesAreNotFinerThanItsBoundary) {
+  for (const double w : {0.0069, 1e-4, 1e-6}) {
+    SCOPED_TRACE(w);
+    const quadsplit::Domain d = strip(w, 12, 3);
+    const quadsplit::QuadMesh mesh = quadsplit::mesh(d);
+    EXPECT_TRUE(quadsplit::check_mesh(mesh, d).ok());
+    // 36 quads would be a structured strip; before the fix 3,000 and more.
+    EXPECT_LT(mesh.quads.size(), 400u);
+  }
 }
 
 }  // namespace

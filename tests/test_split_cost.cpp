@@ -4,10 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
 
+#include "core/line_nodes.hpp"
 #include "core/work_mesh.hpp"
 #include "geometry/line_spacing.hpp"
 #include "split/split_cost.hpp"
@@ -193,11 +195,11 @@ void set_want(WorkMesh& w, int a, int b, double want) {
 }
 
 TEST(NodesOnSplit, ConcreteCounts) {
-  WorkMesh w = circle_mesh(8, 1.0);
-  // a = 0, b = 4: halves of 5 + m nodes each, m must be odd.
+  WorkMesh w = circle_mesh(40, 1.0);
+  // a = 0, b = 20: chains of 21 nodes each (at most 17 line nodes), m must be odd.
   const auto m_for = [&](double want) {
-    set_want(w, 0, 4, want);
-    return nodes_on_split(w, 0, 4, 0, 4, 8);
+    set_want(w, 0, 20, want);
+    return nodes_on_split(w, 0, 20, 0, 20, 40);
   };
   EXPECT_EQ(m_for(3.0), 3);
   EXPECT_EQ(m_for(3.4), 3);
@@ -207,10 +209,10 @@ TEST(NodesOnSplit, ConcreteCounts) {
   EXPECT_EQ(m_for(0.6), 1);
   EXPECT_EQ(m_for(-0.5), 1);  // long spacing: want < 0
   EXPECT_EQ(m_for(11.2), 11);
-  // a = 1, b = 5 is the same shape; a = 1, b = 4: halves of 4 + m and 6 + m, m even.
+  // a = 1, b = 21 is the same shape; a = 1, b = 20: chains of 20 and 22 nodes, m even.
   const auto m_even = [&](double want) {
-    set_want(w, 1, 4, want);
-    return nodes_on_split(w, 1, 4, 1, 4, 8);
+    set_want(w, 1, 20, want);
+    return nodes_on_split(w, 1, 20, 1, 20, 40);
   };
   EXPECT_EQ(m_even(0.0), 0);
   EXPECT_EQ(m_even(0.4), 0);
@@ -233,6 +235,32 @@ TEST(NodesOnSplit, ThreeNodeHalfForcesThreeNodes) {
   EXPECT_EQ(nodes_on_split(w, 2, 4, 2, 4, 10), 5);
 }
 
+// A line that wants more edges than either chain it separates has (a thin
+// strip, 3 edges across and 12 along, cut from end to end, asked for
+// hundreds) gets no more than the smaller chain allows, so neither half is
+// as big as the walk; any other line gets what its spacing asks for.
+TEST(NodesOnSplit, LimitedWhenFinerThanBothChains) {
+  WorkMesh w = circle_mesh(40, 1.0);
+  for (double want : {50.0, 100.0, 1e4, 1e9}) {
+    set_want(w, 0, 20, want);
+    EXPECT_EQ(nodes_on_split(w, 0, 20, 0, 20, 40), 17) << want;  // chains of 21 nodes: at most 17
+    set_want(w, 0, 6, want);
+    EXPECT_EQ(nodes_on_split(w, 0, 6, 0, 6, 40), 3) << want;  // chains of 7 and 35 nodes
+    set_want(w, 1, 5, want);
+    EXPECT_EQ(nodes_on_split(w, 1, 5, 1, 5, 40), 1) << want;  // chain of 5 nodes
+    set_want(w, 1, 4, want);
+    EXPECT_EQ(nodes_on_split(w, 1, 4, 1, 4, 40), 0) << want;  // chain of 4 nodes: a quad
+  }
+  // Not finer than the longer chain: unchanged.
+  set_want(w, 0, 6, 30.0);
+  EXPECT_EQ(nodes_on_split(w, 0, 6, 0, 6, 40), 31);
+  set_want(w, 0, 20, 12.2);
+  EXPECT_EQ(nodes_on_split(w, 0, 20, 0, 20, 40), 13);
+  EXPECT_DOUBLE_EQ(line_node_limit(40.0, 21, 21), 17.0);
+  EXPECT_DOUBLE_EQ(line_node_limit(19.0, 21, 21), 19.0);
+  EXPECT_DOUBLE_EQ(line_node_limit(1e6, 3, 10), 0.0);
+}
+
 TEST(NodesOnSplit, ParityAndRangeOverAllPairs) {
   for (int n : {6, 8, 10, 14, 20}) {
     WorkMesh w = circle_mesh(n, 1.0);
@@ -243,6 +271,7 @@ TEST(NodesOnSplit, ParityAndRangeOverAllPairs) {
           set_want(w, a, b, want);
           const int m = nodes_on_split(w, a, b, a, b, n);
           const int k1 = b - a + 1, k2 = n - (b - a) + 1;
+          const double capped = line_node_limit(want, k1, k2);
           SCOPED_TRACE(::testing::Message() << "n=" << n << " a=" << a << " b=" << b << " want=" << want);
           ASSERT_GE(m, 0);
           EXPECT_EQ(m % 2, (b - a + 1) % 2);
@@ -252,12 +281,17 @@ TEST(NodesOnSplit, ParityAndRangeOverAllPairs) {
           EXPECT_GE(k2 + m, 4);
           if (k1 == 3 || k2 == 3) {
             EXPECT_GE(m, 3);
-            if (want >= 3.0) {
-              EXPECT_LE(std::fabs(m - want), 1.5);
+            if (capped >= 3.0) {
+              EXPECT_LE(std::fabs(m - capped), 1.5);
             }
           } else if (want >= 0.0) {
             // Never further than the second-nearest integer of the parity.
-            EXPECT_LE(std::fabs(m - want), 1.5);
+            EXPECT_LE(std::fabs(m - capped), 1.5);
+            if (capped < want) {
+              // Limited: neither half is as big as the walk.
+              EXPECT_LT(k1 + m, n);
+              EXPECT_LT(k2 + m, n);
+            }
           } else {
             EXPECT_EQ(m, (b - a + 1) % 2);
           }
@@ -270,14 +304,14 @@ TEST(NodesOnSplit, ParityAndRangeOverAllPairs) {
 // The count nearest to what the spacing asks for, of the parity that keeps
 // both halves even (want = 4.3 with odd parity gives 5, not 3).
 TEST(NodesOnSplit, NearestIntegerOfTheParity) {
-  WorkMesh w = circle_mesh(8, 1.0);
-  set_want(w, 0, 4, 4.3);  // odd m
-  EXPECT_EQ(nodes_on_split(w, 0, 4, 0, 4, 8), 5);
-  set_want(w, 1, 4, 1.2);  // even m
-  EXPECT_EQ(nodes_on_split(w, 1, 4, 1, 4, 8), 2);
+  WorkMesh w = circle_mesh(40, 1.0);
+  set_want(w, 0, 20, 4.3);  // odd m
+  EXPECT_EQ(nodes_on_split(w, 0, 20, 0, 20, 40), 5);
+  set_want(w, 1, 20, 1.2);  // even m
+  EXPECT_EQ(nodes_on_split(w, 1, 20, 1, 20, 40), 2);
   for (double want : {0.1, 1.1, 2.3, 3.5, 4.49, 7.2}) {
-    set_want(w, 0, 4, want);
-    const int m = nodes_on_split(w, 0, 4, 0, 4, 8);
+    set_want(w, 0, 20, want);
+    const int m = nodes_on_split(w, 0, 20, 0, 20, 40);
     EXPECT_LE(std::fabs(m - want), 1.0) << want << " -> " << m;
   }
 }

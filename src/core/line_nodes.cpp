@@ -40,6 +40,11 @@ void integrate(const WorkMesh& work, NodeId a, NodeId b, std::vector<double>& cu
 
 }  // namespace
 
+double line_node_limit(double want, int k1, int k2) {
+  if (want + 2.0 <= std::max(k1, k2)) return want;
+  return std::min(want, std::max(0.0, std::min(k1, k2) - 4.0));
+}
+
 double wanted_edges(const WorkMesh& work, NodeId a, NodeId b) {
   const Point& pa = work.pts[a];
   const Point& pb = work.pts[b];

@@ -12,6 +12,17 @@ namespace quadsplit::detail {
 /// The real-valued number of edges the line from a to b wants.
 double wanted_edges(const WorkMesh& work, NodeId a, NodeId b);
 
+/// The interior node count a splitting line may ask for, given the count
+/// `want` its end spacings ask for, when it cuts a walk into chains of k1 and
+/// k2 nodes (ends included). A line that wants more edges than either chain
+/// has (it is spaced finer than all the boundary it separates: a strip with
+/// 3 edges across and 12 along, cut from end to end, asks for hundreds or
+/// thousands) gets at most min(k1, k2) - 4, at least 0 (the parity rule may
+/// add one): neither half then has as many nodes as the walk. Without this,
+/// each half is bigger than the walk it came from and the recursion explodes.
+/// Any other line keeps `want`, so the usual meshes are unchanged.
+double line_node_limit(double want, int k1, int k2);
+
 /// Fractions (0, 1) along the line from a to b of k - 1 interior nodes
 /// spaced by the wanted edge length, and the wanted length at each.
 void line_node_fractions(const WorkMesh& work, NodeId a, NodeId b, int k, std::vector<double>& fractions,

@@ -462,9 +462,9 @@ class SplitSearch {
 }  // namespace
 
 int nodes_on_split(const WorkMesh& work, NodeId na, NodeId nb, int a, int b, int n) {
-  const double want = std::min(wanted_edges(work, na, nb) - 1.0, 1.0e6);
   const int k1 = b - a + 1;
   const int k2 = n - (b - a) + 1;
+  const double want = line_node_limit(std::min(wanted_edges(work, na, nb) - 1.0, 1.0e6), k1, k2);
   const int parity = k1 % 2;
   // The integer of the right parity nearest to `want`, at least 0 (or 1).
   int m = static_cast<int>(std::floor(want));
