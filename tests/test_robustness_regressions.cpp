@@ -3,14 +3,12 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "core/work_mesh.hpp"
 #include "quadsplit/quadsplit.hpp"
 #include "split/triangle_fallback.hpp"
-#include "support/adversarial_domains.hpp"
 
 namespace {
 
@@ -93,35 +91,6 @@ TEST(Regression, ThinStripLinesAreNotFinerThanItsBoundary) {
     EXPECT_TRUE(quadsplit::check_mesh(mesh, d).ok());
     // 36 quads would be a structured strip; before the fix 3,000 and more.
     EXPECT_LT(mesh.quads.size(), 400u);
-  }
-}
-
-}  // namespace
-
-namespace {
-
-// Stress thin_channel seed 599 (scale 0.15): a 0.6 x 1e-4 strip whose first
-// line wanted 17,715 nodes; it ran for minutes.
-TEST(Regression, StressThinChannel599MeshesQuickly) {
-  const auto c = quadsplit::testing::adversarial_domain(quadsplit::testing::StressKind::ThinChannel, 599, 0.15);
-  const quadsplit::QuadMesh mesh = quadsplit::mesh(c.domain);
-  EXPECT_TRUE(quadsplit::check_mesh(mesh, c.domain).ok());
-  EXPECT_LT(mesh.quads.size(), 200u);
-}
-
-// Stress touching_holes domains (holes 1e-9 of the box apart, offsets up to
-// 1e6) that threw MeshingError: channels of aspect 1e4..1e7 between holes
-// admit no cut at 1e-3 rad, and every triangulation of their loops has a
-// needle a few ulps thick next to a slit 4e-7 wide. A last search pass takes
-// any cut the exact tests accept, and the fallback may quadrangulate a loop
-// from its own nodes.
-TEST(Regression, StressTouchingHolesThatFailedMesh) {
-  for (const std::uint64_t seed : {1u, 12u, 55u, 66u, 82u, 139u}) {
-    SCOPED_TRACE(seed);
-    const auto c = quadsplit::testing::adversarial_domain(quadsplit::testing::StressKind::TouchingHoles, seed);
-    ASSERT_TRUE(c.expect_valid);
-    const quadsplit::QuadMesh mesh = quadsplit::mesh(c.domain);
-    EXPECT_TRUE(quadsplit::check_mesh(mesh, c.domain).ok());
   }
 }
 

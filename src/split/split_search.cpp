@@ -37,11 +37,6 @@ constexpr double kMinHalfQuality = 0.05;
 // (k = n / kFullSearch), so a split costs O(kFullSearch^2), not O(n^2).
 constexpr int kFullSearch = 1200;
 constexpr double kMinHalfAreaRelaxed = 1e-6;
-// A channel of aspect 1e4 and more between holes 1e-9 apart admits no cut
-// at 1e-3 rad, and its triangles are needles a few ulps thick: one more
-// pass takes any cut the exact wedge and crossing tests accept.
-constexpr double kMinCutAngleThin = 0.0;
-constexpr double kMinHalfAreaThin = 0.0;
 // The fast search: loops with more nodes than kFastMin are first searched
 // coarse-to-fine. Every kCoarse-th part of the loop is a coarse end (stride
 // s = n / kCoarse), the best kSeeds coarse pairs are refined by a local
@@ -194,12 +189,11 @@ class SplitSearch {
     // corner (a 3-node half needs three nodes on a short line: a dense,
     // badly shaped 4-1-1 patch); then halves of poor quality; last, thin
     // cuts (small angles, thin halves) rather than the fallback.
-    for (int pass = 0; pass < 6; ++pass) {
+    for (int pass = 0; pass < 5; ++pass) {
       allow_corner_cuts_ = pass >= 2;
       min_half_quality_ = pass >= 3 ? 0.0 : kMinHalfQuality;
-      min_angle_ = pass == 5 ? kMinCutAngleThin : pass == 4 ? kMinCutAngleRelaxed : kMinCutAngle;
-      min_half_area_ = pass == 5 ? kMinHalfAreaThin : pass == 4 ? kMinHalfAreaRelaxed : kMinHalfArea;
-      thin_pass_ = pass == 5;  // a 4-node half need not be clear: the fallback takes any convex quad
+      min_angle_ = pass == 4 ? kMinCutAngleRelaxed : kMinCutAngle;
+      min_half_area_ = pass == 4 ? kMinHalfAreaRelaxed : kMinHalfArea;
       // Pass 1 repeats pass 0 without the limit, so the limit only trades
       // the bound's pruning against re-running: the line chosen is the same.
       const std::size_t keep = pass == 0 ? 8 : std::size_t{1} << 30;
@@ -436,7 +430,7 @@ class SplitSearch {
     if (size == 4)
       return strictly_convex(pts[0], pts[1], pts[2], pts[3]) &&
              scaled_jacobian({pts[0], pts[1], pts[2], pts[3]}) > min_half_quality_ &&
-             (thin_pass_ || quad_clearance(pts[0], pts[1], pts[2], pts[3]) > work_.clearance);
+             quad_clearance(pts[0], pts[1], pts[2], pts[3]) > work_.clearance;
     return six_node_loop_resolvable(pts, work_.clearance, min_half_quality_);
   }
 
@@ -463,7 +457,6 @@ class SplitSearch {
   double min_angle_ = kMinCutAngle;
   double min_half_area_ = kMinHalfArea;
   double min_half_quality_ = kMinHalfQuality;
-  bool thin_pass_ = false;
 };
 
 }  // namespace

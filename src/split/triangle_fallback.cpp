@@ -13,8 +13,6 @@ namespace {
 // Ears flatter than this (twice their area over their longest side squared)
 // are avoided: their collars and centroids round badly.
 constexpr double kFlatEar = 1e-6;
-// Walks up to this size may be quadrangulated from their own nodes (O(n^4)).
-constexpr std::size_t kMaxQuadsOfWalkNodes = 64;
 
 struct Triangle {
   std::array<NodeId, 3> v;     // counter-clockwise
@@ -345,108 +343,6 @@ class FattestTriangulation {
   std::vector<int> apex_;
 };
 
-// The quadrangulation of the walk by diagonals only (no new node at all)
-// whose worst corner is as open as possible, by dynamic programming over the
-// sub-chains i..l of even node count (O(n^4) quads for n nodes). Every
-// triangulation of a gap only a few ulps thick between a tiny edge and a
-// far node (a slit 4e-7 wide opening into a channel 4e-4 high at 4e5) has
-// a needle that no new node fits in; quads between the walk's own nodes (a
-// ladder across the channel, the slit as one quad) need no new node.
-class QuadsOfWalkNodes {
- public:
-  QuadsOfWalkNodes(const Walk& walk, const WorkMesh& work, bool need_clearance)
-      : walk_(walk), work_(work), n_(static_cast<int>(walk.size())), need_clearance_(need_clearance) {}
-
-  bool run(std::vector<Quad>& quads) {
-    const int n = n_;
-    ok_.assign(static_cast<std::size_t>(n * n), 0);
-    for (int i = 0; i < n; ++i)
-      for (int j = i + 1; j < n; j += 2) ok_[i * n + j] = (j == i + 1 || (i == 0 && j == n - 1)) ? 1 : valid_diagonal(i, j);
-    best_.assign(static_cast<std::size_t>(n * n), -1.0);
-    pick_.assign(static_cast<std::size_t>(n * n), {-1, -1});
-    for (int len = 3; len < n; len += 2)
-      for (int i = 0; i + len < n; ++i) {
-        const int l = i + len;
-        if (!ok_[i * n + l]) continue;
-        double& best = best_[i * n + l];
-        for (int j = i + 1; j < l - 1; j += 2) {
-          const double left = sub(i, j);
-          if (left <= best) continue;
-          for (int k = j + 1; k < l; k += 2) {
-            const double mid = sub(j, k), right = sub(k, l);
-            if (std::min({left, mid, right}) <= best) continue;
-            const double q = quad_shape(i, j, k, l);
-            const double value = std::min({left, mid, right, q});
-            if (value > best) {
-              best = value;
-              pick_[i * n + l] = {j, k};
-            }
-          }
-        }
-      }
-    if (pick_[n - 1][0] < 0) return false;
-    emit(0, n - 1, quads);
-    return true;
-  }
-
- private:
-  const Point& at(int i) const { return work_.pts[walk_[i]]; }
-
-  // 1 for a walk edge, the chain's best value for a valid diagonal, else -1.
-  double sub(int i, int j) const {
-    if (j == i + 1) return 1.0;
-    return ok_[i * n_ + j] ? best_[i * n_ + j] : -1.0;
-  }
-
-  // Smallest sine of the quad's corners, or -1 if it is not a strictly
-  // convex quad (clear of slivers when asked).
-  double quad_shape(int i, int j, int k, int l) const {
-    const NodeId a = walk_[i], b = walk_[j], c = walk_[k], d = walk_[l];
-    if (a == b || a == c || a == d || b == c || b == d || c == d) return -1.0;
-    if (need_clearance_ ? !work_.good_quad(a, b, c, d) : !strictly_convex(at(i), at(j), at(k), at(l))) return -1.0;
-    const Point* p[4] = {&at(i), &at(j), &at(k), &at(l)};
-    double worst = 1.0;
-    for (int t = 0; t < 4; ++t) {
-      const Point& o = *p[t];
-      const Point& u = *p[(t + 1) % 4];
-      const Point& v = *p[(t + 3) % 4];
-      const double ux = u.x - o.x, uy = u.y - o.y, vx = v.x - o.x, vy = v.y - o.y;
-      worst = std::min(worst, (ux * vy - uy * vx) / (std::hypot(ux, uy) * std::hypot(vx, vy)));
-    }
-    return std::max(worst, 1e-300);  // strictly convex by the exact test, even if it rounds to 0
-  }
-
-  bool valid_diagonal(int i, int j) const {
-    auto wrap = [&](int t) -> const Point& { return at(((t % n_) + n_) % n_); };
-    if (walk_[i] == walk_[j]) return false;
-    if (!in_wedge(wrap(i - 1), at(i), wrap(i + 1), at(j)) || !in_wedge(wrap(j - 1), at(j), wrap(j + 1), at(i)))
-      return false;
-    for (int e = 0; e < n_; ++e) {
-      const NodeId a = walk_[e], b = walk_[(e + 1) % n_];
-      if (a == walk_[i] || a == walk_[j] || b == walk_[i] || b == walk_[j]) continue;
-      if (segments_intersect(at(i), at(j), work_.pts[a], work_.pts[b])) return false;
-    }
-    return true;
-  }
-
-  void emit(int i, int l, std::vector<Quad>& quads) const {
-    if (l == i + 1) return;
-    const auto [j, k] = pick_[i * n_ + l];
-    quads.push_back({walk_[i], walk_[j], walk_[k], walk_[l]});
-    emit(i, j, quads);
-    emit(j, k, quads);
-    emit(k, l, quads);
-  }
-
-  const Walk& walk_;
-  const WorkMesh& work_;
-  int n_;
-  bool need_clearance_;
-  std::vector<char> ok_;
-  std::vector<double> best_;
-  std::vector<std::array<int, 2>> pick_;
-};
-
 void roll_back(WorkMesh& work, std::size_t nodes, std::size_t quads) {
   work.pts.resize(nodes);
   work.spacing.resize(nodes);
@@ -482,15 +378,6 @@ bool quadrangulate_by_triangles(const Walk& walk, WorkMesh& work) {
       if (FattestTriangulation(walk, work).run(tris, diagonals) && triangles_to_quads(tris, diagonals, work, need_clearance))
         return true;
       roll_back(work, nodes, quads);
-    }
-  // Then quads between the walk's own nodes only.
-  if (walk.size() <= kMaxQuadsOfWalkNodes)
-    for (const bool need_clearance : {true, false}) {
-      std::vector<Quad> quads_of_nodes;
-      if (QuadsOfWalkNodes(walk, work, need_clearance).run(quads_of_nodes)) {
-        work.quads.insert(work.quads.end(), quads_of_nodes.begin(), quads_of_nodes.end());
-        return true;
-      }
     }
   return false;
 }
