@@ -45,7 +45,8 @@ quadsplit_test(test_split_speed test_split_speed.cpp support/domain_generator.cp
 quadsplit_test(test_quality_stages test_quality_stages.cpp)
 target_compile_definitions(test_quality_stages PRIVATE QUADSPLIT_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
 quadsplit_test(test_resource_limits test_resource_limits.cpp)
-quadsplit_test(test_robustness_regressions test_robustness_regressions.cpp)
+quadsplit_test(test_robustness_regressions test_robustness_regressions.cpp support/adversarial_domains.cpp
+               support/domain_generator.cpp)
 add_test(NAME cli_determinism COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_determinism.py
          $<TARGET_FILE:quadsplit_cli> ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR}/data/e2e)
 add_subdirectory(stress)

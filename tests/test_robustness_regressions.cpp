@@ -9,6 +9,7 @@
 #include "core/work_mesh.hpp"
 #include "quadsplit/quadsplit.hpp"
 #include "split/triangle_fallback.hpp"
+#include "support/adversarial_domains.hpp"
 
 namespace {
 
@@ -92,6 +93,19 @@ TEST(Regression, ThinStripLinesAreNotFinerThanItsBoundary) {
     // 36 quads would be a structured strip; before the fix 3,000 and more.
     EXPECT_LT(mesh.quads.size(), 400u);
   }
+}
+
+}  // namespace
+
+namespace {
+
+// Stress thin_channel seed 599 (scale 0.15): a 0.6 x 1e-4 strip whose first
+// line wanted 17,715 nodes; it ran for minutes.
+TEST(Regression, StressThinChannel599MeshesQuickly) {
+  const auto c = quadsplit::testing::adversarial_domain(quadsplit::testing::StressKind::ThinChannel, 599, 0.15);
+  const quadsplit::QuadMesh mesh = quadsplit::mesh(c.domain);
+  EXPECT_TRUE(quadsplit::check_mesh(mesh, c.domain).ok());
+  EXPECT_LT(mesh.quads.size(), 200u);
 }
 
 }  // namespace
