@@ -126,6 +126,14 @@ void BM_Check(benchmark::State& state) {
   count_quads(state, m.quads.size());
 }
 
+// The CLI's quality summary of the finished mesh (valence, angles, SJ).
+template <int Kind>
+void BM_Summary(benchmark::State& state) {
+  const quadsplit::QuadMesh m = quadsplit::mesh(domain_for(state, Kind));
+  for (auto _ : state) benchmark::DoNotOptimize(quadsplit::summarize_quality(m));
+  count_quads(state, m.quads.size());
+}
+
 template <int Kind>
 void BM_WriteMshFile(benchmark::State& state) {
   const quadsplit::QuadMesh m = quadsplit::mesh(domain_for(state, Kind));
@@ -155,6 +163,7 @@ BENCHMARK(BM_Smooth<0>)->Name("BM_Smooth/square")->Apply(sizes);
 BENCHMARK(BM_Smooth<1>)->Name("BM_Smooth/two_holes")->Apply(sizes);
 BENCHMARK(BM_Check<0>)->Name("BM_Check/square")->Apply(sizes);
 BENCHMARK(BM_Check<1>)->Name("BM_Check/two_holes")->Apply(sizes);
+BENCHMARK(BM_Summary<0>)->Name("BM_Summary/square")->Apply(sizes);
 BENCHMARK(BM_WriteMshFile<0>)->Name("BM_WriteMshFile/square")->Apply(sizes);
 BENCHMARK(BM_Mesh<0>)->Name("BM_Mesh/square")->Apply(sizes_threads);
 BENCHMARK(BM_Mesh<1>)->Name("BM_Mesh/two_holes")->Apply(sizes_threads);

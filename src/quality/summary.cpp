@@ -25,32 +25,57 @@ double quantile(std::vector<double>& values, double p) {
 /// Fraction of interior nodes whose valence (distinct incident edges) is not 4.
 /// A node is interior when it belongs to a quad and lies on no edge used by
 /// exactly one quad.
+///
+/// Linear time: the quad corners are bucketed by node (counting sort), then
+/// each node's neighbours along quad sides are gathered and counted in a
+/// small local list. A side a-b of a quad puts b once in a's list and a once
+/// in b's, so the number of times b appears in a's list is the number of
+/// quads using edge a-b; a side a-a (a degenerate quad) puts a twice in a's
+/// list. Same result as sorting all edges.
 double irregular_vertex_fraction(const QuadMesh& mesh) {
-  std::vector<std::pair<std::int32_t, std::int32_t>> edges;
-  edges.reserve(4 * mesh.quads.size());
-  for (const auto& q : mesh.quads) {
-    for (std::size_t k = 0; k < 4; ++k) edges.emplace_back(std::minmax(q[k], q[(k + 1) % 4]));
-  }
-  std::sort(edges.begin(), edges.end());
-
-  std::vector<int> valence(mesh.nodes.size(), 0);
-  std::vector<bool> on_boundary(mesh.nodes.size(), false);
-  for (std::size_t i = 0; i < edges.size();) {
-    std::size_t j = i + 1;
-    while (j < edges.size() && edges[j] == edges[i]) ++j;
-    const auto [a, b] = edges[i];
-    ++valence[a];
-    ++valence[b];
-    if (j - i == 1) on_boundary[a] = on_boundary[b] = true;
-    i = j;
+  const std::size_t node_count = mesh.nodes.size();
+  std::vector<std::uint32_t> start(node_count + 1, 0);
+  for (const auto& q : mesh.quads)
+    for (std::int32_t n : q) ++start[static_cast<std::size_t>(n) + 1];
+  for (std::size_t n = 0; n < node_count; ++n) start[n + 1] += start[n];
+  // corner_of[start[n] ..]: (quad << 2 | corner) for every corner at node n.
+  std::vector<std::uint32_t> corner_of(start[node_count]);
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < mesh.quads.size(); ++i)
+      for (std::uint32_t k = 0; k < 4; ++k)
+        corner_of[fill[static_cast<std::size_t>(mesh.quads[i][k])]++] = static_cast<std::uint32_t>(i << 2) | k;
   }
 
   std::size_t interior = 0;
   std::size_t irregular = 0;
-  for (std::size_t n = 0; n < mesh.nodes.size(); ++n) {
-    if (valence[n] == 0 || on_boundary[n]) continue;
+  std::vector<std::int32_t> neighbours;
+  for (std::size_t n = 0; n < node_count; ++n) {
+    if (start[n] == start[n + 1]) continue;  // in no quad
+    neighbours.clear();
+    for (std::uint32_t c = start[n]; c < start[n + 1]; ++c) {
+      const auto& q = mesh.quads[corner_of[c] >> 2];
+      const std::uint32_t k = corner_of[c] & 3u;
+      neighbours.push_back(q[(k + 1) % 4]);
+      neighbours.push_back(q[(k + 3) % 4]);
+    }
+    const auto self = static_cast<std::int32_t>(n);
+    int valence = 0;
+    bool boundary = false;
+    for (std::size_t i = 0; i < neighbours.size(); ++i) {
+      const std::int32_t m = neighbours[i];
+      bool seen = false;
+      for (std::size_t j = 0; j < i && !seen; ++j) seen = neighbours[j] == m;
+      if (seen) continue;
+      int count = 0;
+      for (std::size_t j = i; j < neighbours.size(); ++j) count += neighbours[j] == m ? 1 : 0;
+      // An edge a-a adds 2 to a's valence (as both of its ends), and appears twice per use.
+      valence += m == self ? 2 : 1;
+      if (count == (m == self ? 2 : 1)) boundary = true;
+    }
+    if (boundary) continue;
     ++interior;
-    if (valence[n] != 4) ++irregular;
+    if (valence != 4) ++irregular;
   }
   return interior == 0 ? 0.0 : static_cast<double>(irregular) / static_cast<double>(interior);
 }
