@@ -19,7 +19,9 @@ class NodeGrid {
   /// Calls visit(node index) for every node in the cells that segment [a, b]
   /// passes through, plus a one-cell margin across it, so every node lying on
   /// the segment is visited (some nodes near it too). Walks the segment along
-  /// its major axis, so the work is proportional to its length in cells.
+  /// its major axis, so the work is proportional to its length in cells; a
+  /// segment whose bounding box is at most three cells across in one direction
+  /// visits the cells of that box instead.
   template <class Visit>
   void for_each_near_segment(const Point& a, const Point& b, Visit&& visit) const;
 
@@ -60,8 +62,14 @@ template <class Visit>
 void NodeGrid::for_each_near_segment(const Point& a, const Point& b, Visit&& visit) const {
   const double dx = b.x - a.x;
   const double dy = b.y - a.y;
-  if (dx == 0.0 && dy == 0.0) {
-    visit_cells(column(a.x), column(a.x), row(a.y), row(a.y), visit);
+  // A node on the segment lies in its bounding box, hence (column() and row()
+  // are monotone) in the box's cells. For a short or nearly axis-parallel
+  // segment (most mesh edges span one or two cells) these cells are fewer
+  // than the strip walk's, which visits at least three cells per step.
+  const int bc0 = column(std::min(a.x, b.x)), bc1 = column(std::max(a.x, b.x));
+  const int br0 = row(std::min(a.y, b.y)), br1 = row(std::max(a.y, b.y));
+  if (std::min(bc1 - bc0, br1 - br0) < 3) {
+    visit_cells(bc0, bc1, br0, br1, visit);
     return;
   }
   // Along the major axis the minor coordinate changes by at most one cell per
