@@ -27,8 +27,8 @@ double quantile(std::vector<double>& values, double p) {
 /// exactly one quad.
 ///
 /// Linear time: the quad corners are bucketed by node (counting sort), then
-/// each node's neighbours along quad sides are gathered and counted in a
-/// small local list. A side a-b of a quad puts b once in a's list and a once
+/// each node's neighbours along quad sides are counted (a stamp per node
+/// marks the ones already seen for the current node). A side a-b of a quad puts b once in a's list and a once
 /// in b's, so the number of times b appears in a's list is the number of
 /// quads using edge a-b; a side a-a (a degenerate quad) puts a twice in a's
 /// list. Same result as sorting all edges.
@@ -47,32 +47,34 @@ double irregular_vertex_fraction(const QuadMesh& mesh) {
         corner_of[fill[static_cast<std::size_t>(mesh.quads[i][k])]++] = static_cast<std::uint32_t>(i << 2) | k;
   }
 
+  // uses[m]: how often m is in node n's list, valid while seen_by[m] == n.
+  std::vector<std::int32_t> seen_by(node_count, -1);
+  std::vector<std::uint32_t> uses(node_count, 0);
   std::size_t interior = 0;
   std::size_t irregular = 0;
-  std::vector<std::int32_t> neighbours;
   for (std::size_t n = 0; n < node_count; ++n) {
     if (start[n] == start[n + 1]) continue;  // in no quad
-    neighbours.clear();
-    for (std::uint32_t c = start[n]; c < start[n + 1]; ++c) {
-      const auto& q = mesh.quads[corner_of[c] >> 2];
-      const std::uint32_t k = corner_of[c] & 3u;
-      neighbours.push_back(q[(k + 1) % 4]);
-      neighbours.push_back(q[(k + 3) % 4]);
-    }
     const auto self = static_cast<std::int32_t>(n);
+    const auto for_each_neighbour = [&](auto&& f) {
+      for (std::uint32_t c = start[n]; c < start[n + 1]; ++c) {
+        const auto& q = mesh.quads[corner_of[c] >> 2];
+        const std::uint32_t k = corner_of[c] & 3u;
+        f(static_cast<std::size_t>(q[(k + 1) % 4]));
+        f(static_cast<std::size_t>(q[(k + 3) % 4]));
+      }
+    };
     int valence = 0;
+    for_each_neighbour([&](std::size_t m) {
+      if (seen_by[m] != self) {
+        seen_by[m] = self;
+        uses[m] = 0;
+        // An edge a-a adds 2 to a's valence (as both of its ends), and appears twice per use.
+        valence += m == n ? 2 : 1;
+      }
+      ++uses[m];
+    });
     bool boundary = false;
-    for (std::size_t i = 0; i < neighbours.size(); ++i) {
-      const std::int32_t m = neighbours[i];
-      bool seen = false;
-      for (std::size_t j = 0; j < i && !seen; ++j) seen = neighbours[j] == m;
-      if (seen) continue;
-      int count = 0;
-      for (std::size_t j = i; j < neighbours.size(); ++j) count += neighbours[j] == m ? 1 : 0;
-      // An edge a-a adds 2 to a's valence (as both of its ends), and appears twice per use.
-      valence += m == self ? 2 : 1;
-      if (count == (m == self ? 2 : 1)) boundary = true;
-    }
+    for_each_neighbour([&](std::size_t m) { boundary = boundary || uses[m] == (m == n ? 2u : 1u); });
     if (boundary) continue;
     ++interior;
     if (valence != 4) ++irregular;
