@@ -225,6 +225,18 @@ TEST(Cleanup, CollapsesAQuadBetweenTwoValence3Nodes) {
     }
 }
 
+TEST(QualityStages, MinimumScaledJacobianIsTheSameForEveryThreadCount) {
+  WorkMesh w = grid(400);  // 160,000 quads: large enough to be split into ranges
+  // A mildly and a badly distorted node, the worst near the end of the quad list.
+  w.pts[static_cast<std::size_t>(10 * 401 + 10)].x += 0.2;
+  w.pts[static_cast<std::size_t>(398 * 401 + 390)].x += 0.6;
+  double expected = 2.0;
+  for (const Quad& q : w.quads)
+    expected = std::min(expected, scaled_jacobian({w.pts[q[0]], w.pts[q[1]], w.pts[q[2]], w.pts[q[3]]}));
+  ASSERT_LT(expected, 0.9);
+  for (int threads : {1, 2, 3, 0}) EXPECT_EQ(min_scaled_jacobian(w, threads), expected) << threads << " threads";
+}
+
 TEST(Cleanup, LeavesARegularGridAlone) {
   WorkMesh w = grid(5);
   const WorkMesh before = w;

@@ -22,6 +22,8 @@ inline constexpr double kOptimizeTarget = 0.9;    ///< quads below this are repa
 std::vector<StageReport> improve_quality(WorkMesh& work, const MeshOptions& options);
 
 /// Minimum scaled Jacobian over the work mesh's quads (2 when there are none).
-double min_scaled_jacobian(const WorkMesh& work);
+/// threads > 1 (0: every core) splits large meshes into that many ranges;
+/// the minimum is exact, so the result does not depend on the thread count.
+double min_scaled_jacobian(const WorkMesh& work, int threads = 1);
 
 }  // namespace quadsplit::detail
