@@ -1,0 +1,61 @@
+#include "split/split_admissibility.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/convex_quad.hpp"
+
+namespace quadsplit::detail {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double dist(const Point& u, const Point& v) { return std::hypot(u.x - v.x, u.y - v.y); }
+
+// Angle from direction (dx, dy) counter-clockwise to direction (ex, ey), in [0, 2pi).
+double ccw_angle(double dx, double dy, double ex, double ey) {
+  double t = std::atan2(ey, ex) - std::atan2(dy, dx);
+  while (t < 0) t += 2 * kPi;
+  while (t >= 2 * kPi) t -= 2 * kPi;
+  return t;
+}
+
+// The line leaves occurrence i towards `to`: its angles to the edge to the
+// next node (counter-clockwise from that edge) and to the edge from the
+// previous node must both reach the limit.
+bool end_angles_ok(std::span<const Point> p, std::span<const double> theta, int i, const Point& to,
+                   const Admissibility& rule) {
+  const int n = static_cast<int>(p.size());
+  const Point& s = p[i];
+  const Point& next = p[(i + 1) % n];
+  const double alpha = ccw_angle(next.x - s.x, next.y - s.y, to.x - s.x, to.y - s.y);
+  const double limit = std::min(rule.end_angle, rule.end_angle_share * theta[i]);
+  return alpha >= limit && theta[i] - alpha >= limit;
+}
+
+}  // namespace
+
+bool split_line_admissible(std::span<const Point> p, std::span<const double> theta, int a, int b, int m,
+                           const Admissibility& rule) {
+  const int n = static_cast<int>(p.size());
+  if (n < 4 || a < 0 || b >= n || a >= b) return false;
+  const Point& pa = p[a];
+  const Point& pb = p[b];
+  if (!end_angles_ok(p, theta, a, pb, rule) || !end_angles_ok(p, theta, b, pa, rule)) return false;
+  const double spacing = dist(pa, pb) / (m + 1);
+  const double reach = rule.node_clearance * spacing;  // no threshold is larger
+  const double x0 = std::min(pa.x, pb.x) - reach, x1 = std::max(pa.x, pb.x) + reach;
+  const double y0 = std::min(pa.y, pb.y) - reach, y1 = std::max(pa.y, pb.y) + reach;
+  auto neighbour = [&](int k, int e) { return k == e || k == (e + 1) % n || k == (e + n - 1) % n; };
+  for (int k = 0; k < n; ++k) {
+    const Point& q = p[k];
+    if (q.x < x0 || q.x > x1 || q.y < y0 || q.y > y1) continue;
+    if (neighbour(k, a) || neighbour(k, b)) continue;
+    if ((q.x == pa.x && q.y == pa.y) || (q.x == pb.x && q.y == pb.y)) continue;  // another visit of an end
+    const double local = std::min({dist(q, p[(k + 1) % n]), dist(q, p[(k + n - 1) % n]), spacing});
+    if (distance_to_segment(q, pa, pb) < rule.node_clearance * local) return false;
+  }
+  return true;
+}
+
+}  // namespace quadsplit::detail
