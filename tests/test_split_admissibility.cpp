@@ -1,0 +1,133 @@
+// Tests of the split-line admissibility rule (split/split_admissibility.hpp)
+// and a regression domain on which lines passing a hole vertex at a few
+// micro-units cut a cascade of slivers.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "quadsplit/quadsplit.hpp"
+#include "split/split_admissibility.hpp"
+
+namespace quadsplit::detail {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// Interior angles of a counter-clockwise loop, in (0, 2pi].
+std::vector<double> interior_angles(const std::vector<Point>& p) {
+  const std::size_t n = p.size();
+  std::vector<double> t(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Point& a = p[(k + n - 1) % n];
+    const Point& b = p[(k + 1) % n];
+    double v = std::atan2(a.y - p[k].y, a.x - p[k].x) - std::atan2(b.y - p[k].y, b.x - p[k].x);
+    while (v <= 0) v += 2 * kPi;
+    while (v > 2 * kPi) v -= 2 * kPi;
+    t[k] = v;
+  }
+  return t;
+}
+
+// A 4 x 2 rectangle with nodes every unit (12 nodes, counter-clockwise from
+// the origin): the middle line from (2,0) (occurrence 2) to (2,2)
+// (occurrence 8) with one node.
+std::vector<Point> rectangle() {
+  return {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}, {4, 1}, {4, 2}, {3, 2}, {2, 2}, {1, 2}, {0, 2}, {0, 1}};
+}
+
+TEST(SplitAdmissibility, CleanMiddleLineIsAdmissible) {
+  const std::vector<Point> p = rectangle();
+  EXPECT_TRUE(split_line_admissible(p, interior_angles(p), 2, 8, 1));
+  EXPECT_TRUE(split_line_admissible(p, interior_angles(p), 5, 11, 3));  // (4,1)-(0,1)
+}
+
+TEST(SplitAdmissibility, LinePassingANodeClosely) {
+  // The top middle node moved down to (2,1.02): the line from (4,1) to
+  // (0,1) passes it at 0.02, a tenth of what the rule wants (0.2 x the
+  // line's spacing 1).
+  std::vector<Point> p = rectangle();
+  p[8] = {2, 1.02};
+  EXPECT_FALSE(split_line_admissible(p, interior_angles(p), 5, 11, 3));
+  p[8] = {2, 1.5};  // half a unit away: fine
+  EXPECT_TRUE(split_line_admissible(p, interior_angles(p), 5, 11, 3));
+}
+
+TEST(SplitAdmissibility, TinyAngleAtAnEnd) {
+  // From (1,0) to (4,0.3): 5.7 degrees above the bottom side at (1,0).
+  std::vector<Point> p = rectangle();
+  p[5] = {4, 0.3};
+  EXPECT_FALSE(split_line_admissible(p, interior_angles(p), 1, 5, 1));
+  // From (1,0) to (4,1) (18 degrees): admissible.
+  p[5] = {4, 1};
+  EXPECT_TRUE(split_line_admissible(p, interior_angles(p), 1, 5, 1));
+}
+
+TEST(SplitAdmissibility, SharpCornerNeedsOnlyAShareOfItsAngle) {
+  // A 12-degree wedge: a line from its tip can make at most 6 degrees with
+  // each side, below the 10-degree limit, but a third of the corner is enough.
+  const double t = 12.0 * kPi / 180.0;
+  std::vector<Point> p = {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {3 * std::cos(t), 3 * std::sin(t)},
+                          {2 * std::cos(t), 2 * std::sin(t)}, {std::cos(t), std::sin(t)}};
+  // Tip (occurrence 0) to the middle of the far side: 6 degrees each way.
+  p.insert(p.begin() + 4, {(3 + 3 * std::cos(t)) / 2, 3 * std::sin(t) / 2});
+  const std::vector<double> th = interior_angles(p);
+  EXPECT_TRUE(split_line_admissible(p, th, 0, 4, 1));
+  // Tip to a far node 1 degree off the bottom side: below a third of the
+  // corner (judged by the angle rule alone: no node clearance).
+  std::vector<Point> q = p;
+  q[4] = {(3 + 3 * std::cos(t)) / 2, (3 + 3 * std::cos(t)) / 2 * std::tan(kPi / 180.0)};
+  const Admissibility angle_only{.node_clearance = 0.0};
+  EXPECT_TRUE(split_line_admissible(p, th, 0, 4, 1, angle_only));
+  EXPECT_FALSE(split_line_admissible(q, interior_angles(q), 0, 4, 1, angle_only));
+}
+
+}  // namespace
+}  // namespace quadsplit::detail
+
+namespace {
+
+// Unit square with 18 edges a side and two hexagonal holes, coordinates
+// rounded to four decimals (the double_hex domain of J. Borggaard as
+// distributed with Triangle): the left vertex of the second hole lies on
+// x = 0.5, where the lines from the rounded square nodes pass it at 4e-6,
+// and the recursion used to cut a cascade of slivers into the gap (raw
+// minimum scaled Jacobian 4e-5, a node with 25 quads).
+quadsplit::Domain double_hex() {
+  quadsplit::Domain d;
+  quadsplit::Loop outer;
+  const int n = 18;
+  auto r = [](double v) { return std::round(v * 1e4) / 1e4; };
+  for (int i = 0; i < n; ++i) outer.nodes.push_back({r(double(i) / n), 0.0});
+  for (int i = 0; i < n; ++i) outer.nodes.push_back({1.0, r(double(i) / n)});
+  for (int i = 0; i < n; ++i) outer.nodes.push_back({r(1.0 - double(i) / n), 1.0});
+  for (int i = 0; i < n; ++i) outer.nodes.push_back({0.0, r(1.0 - double(i) / n)});
+  d.loops.push_back(outer);
+  d.loops.push_back({{{0.15, 0.75}, {0.1752, 0.7933}, {0.2003, 0.8366}, {0.2503, 0.8363}, {0.3002, 0.836},
+                      {0.3251, 0.793}, {0.35, 0.75}, {0.3251, 0.707}, {0.3002, 0.664}, {0.2503, 0.6637},
+                      {0.2003, 0.6634}, {0.1752, 0.7067}},
+                     {}});
+  d.loops.push_back({{{0.5, 0.4}, {0.5252, 0.4433}, {0.5503, 0.4866}, {0.6003, 0.4863}, {0.6502, 0.486},
+                      {0.6751, 0.443}, {0.7, 0.4}, {0.6751, 0.357}, {0.6502, 0.314}, {0.6003, 0.3137},
+                      {0.5503, 0.3134}, {0.5252, 0.3567}},
+                     {}});
+  return d;
+}
+
+TEST(SplitAdmissibility, NoSliverCascadeAtAHoleVertexOnASplitLine) {
+  const quadsplit::Domain d = double_hex();
+  quadsplit::MeshOptions raw;
+  raw.cleanup = false;
+  raw.smooth_sweeps = 0;
+  const quadsplit::QuadMesh m = quadsplit::mesh(d, raw);
+  ASSERT_TRUE(quadsplit::check_mesh(m, d).ok());
+  const quadsplit::QualitySummary q = quadsplit::summarize_quality(m);
+  EXPECT_GT(q.min_scaled_jacobian, 0.1);  // was 4e-5
+  EXPECT_LT(m.quads.size(), 450u);        // was 705: the cascade's slivers
+  const quadsplit::QuadMesh full = quadsplit::mesh(d);
+  EXPECT_GT(quadsplit::summarize_quality(full).min_scaled_jacobian, 0.5);  // was 0.000
+}
+
+}  // namespace
