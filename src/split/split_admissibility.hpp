@@ -24,6 +24,11 @@ struct Admissibility {
   double end_angle_share = 1.0 / 3.0;
 };
 
+/// What the search's last pass (before the triangle fallback) still asks:
+/// no line closer to a node than a twentieth of the local size, none within
+/// 3 degrees (or a sixth of the corner) of a boundary edge.
+inline constexpr Admissibility kLastResortAdmissibility{0.05, 3.0 * 3.14159265358979323846 / 180.0, 1.0 / 6.0};
+
 /// p: the loop's points in walk order (counter-clockwise around the region),
 /// theta: its interior angles in (0, 2pi]. a < b: the line's end
 /// occurrences, m: the number of nodes the line gets. True if the line

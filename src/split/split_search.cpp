@@ -195,7 +195,7 @@ class SplitSearch {
       min_half_quality_ = pass >= 3 ? 0.0 : kMinHalfQuality;
       min_angle_ = pass == 4 ? kMinCutAngleRelaxed : kMinCutAngle;
       min_half_area_ = pass == 4 ? kMinHalfAreaRelaxed : kMinHalfArea;
-      admissible_only_ = pass < 4;  // split_admissibility.hpp: no sliver-cutting lines but as a last resort
+      admissibility_ = pass < 4 ? Admissibility{} : kLastResortAdmissibility;  // split_admissibility.hpp
       // Pass 1 repeats pass 0 without the limit, so the limit only trades
       // the bound's pruning against re-running: the line chosen is the same.
       const std::size_t keep = pass == 0 ? 8 : std::size_t{1} << 30;
@@ -444,7 +444,7 @@ class SplitSearch {
     if (!crosses_nothing(a, b)) return std::nullopt;
     const int m = nodes_on_split(work_, walk_[a], walk_[b], a, b, n_);
     if (!half_ok(a, b, m) || !half_ok(b, a, m)) return std::nullopt;
-    if (admissible_only_ && !split_line_admissible(g_.p, g_.theta, a, b, m)) return std::nullopt;
+    if (!split_line_admissible(g_.p, g_.theta, a, b, m, admissibility_)) return std::nullopt;
     return m;
   }
 
@@ -460,7 +460,7 @@ class SplitSearch {
   double min_angle_ = kMinCutAngle;
   double min_half_area_ = kMinHalfArea;
   double min_half_quality_ = kMinHalfQuality;
-  bool admissible_only_ = true;
+  Admissibility admissibility_;
 };
 
 }  // namespace
