@@ -29,6 +29,9 @@ struct Admissibility {
 /// 3 degrees (or a sixth of the corner) of a boundary edge.
 inline constexpr Admissibility kLastResortAdmissibility{0.05, 3.0 * 3.14159265358979323846 / 180.0, 1.0 / 6.0};
 
+/// Accepts every line (what the search did before the rule).
+inline constexpr Admissibility kNoAdmissibility{0.0, 0.0, 0.0};
+
 /// p: the loop's points in walk order (counter-clockwise around the region),
 /// theta: its interior angles in (0, 2pi]. a < b: the line's end
 /// occurrences, m: the number of nodes the line gets. True if the line

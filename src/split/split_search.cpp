@@ -190,12 +190,14 @@ class SplitSearch {
     // corner (a 3-node half needs three nodes on a short line: a dense,
     // badly shaped 4-1-1 patch); then halves of poor quality; last, thin
     // cuts (small angles, thin halves) rather than the fallback.
-    for (int pass = 0; pass < 5; ++pass) {
+    for (int pass = 0; pass < 6; ++pass) {
       allow_corner_cuts_ = pass >= 2;
       min_half_quality_ = pass >= 3 ? 0.0 : kMinHalfQuality;
-      min_angle_ = pass == 4 ? kMinCutAngleRelaxed : kMinCutAngle;
-      min_half_area_ = pass == 4 ? kMinHalfAreaRelaxed : kMinHalfArea;
-      admissibility_ = pass < 4 ? Admissibility{} : kLastResortAdmissibility;  // split_admissibility.hpp
+      min_angle_ = pass >= 4 ? kMinCutAngleRelaxed : kMinCutAngle;
+      min_half_area_ = pass >= 4 ? kMinHalfAreaRelaxed : kMinHalfArea;
+      // split_admissibility.hpp: pass 5 repeats pass 4 without the rule (a
+      // sliver beats the fallback's fans when nothing else is left).
+      admissibility_ = pass < 4 ? Admissibility{} : pass == 4 ? kLastResortAdmissibility : kNoAdmissibility;
       // Pass 1 repeats pass 0 without the limit, so the limit only trades
       // the bound's pruning against re-running: the line chosen is the same.
       const std::size_t keep = pass == 0 ? 8 : std::size_t{1} << 30;
