@@ -12,6 +12,7 @@
 #include "geometry/segment_grid.hpp"
 #include "geometry/wedge.hpp"
 #include "split/six_node.hpp"
+#include "split/split_admissibility.hpp"
 #include "split/split_cost.hpp"
 #include "quadsplit/quality.hpp"
 
@@ -245,11 +246,14 @@ class SplitSearch {
     // badly shaped 4-1-1 patch); then halves of poor quality; last, thin
     // cuts (small angles, thin halves) rather than the fallback.
     Scored rejected{0.0, -1, -1};
-    for (int pass = 0; pass < 5; ++pass) {
+    for (int pass = 0; pass < 6; ++pass) {
       allow_corner_cuts_ = pass >= 2;
       min_half_quality_ = pass >= 3 ? 0.0 : kMinHalfQuality;
-      min_angle_ = pass == 4 ? kMinCutAngleRelaxed : kMinCutAngle;
-      min_half_area_ = pass == 4 ? kMinHalfAreaRelaxed : kMinHalfArea;
+      min_angle_ = pass >= 4 ? kMinCutAngleRelaxed : kMinCutAngle;
+      min_half_area_ = pass >= 4 ? kMinHalfAreaRelaxed : kMinHalfArea;
+      // split_admissibility.hpp: pass 5 repeats pass 4 without the rule (a
+      // sliver beats the fallback's fans when nothing else is left).
+      admissibility_ = pass < 4 ? Admissibility{} : pass == 4 ? kLastResortAdmissibility : kNoAdmissibility;
       // Pass 1 repeats pass 0 without the limit, so the limit only trades
       // the bound's pruning against re-running: the line chosen is the same.
       const std::size_t keep = pass == 0 ? 8 : std::size_t{1} << 30;
@@ -528,6 +532,7 @@ class SplitSearch {
     if (!crosses_nothing(a, b)) return std::nullopt;
     const int m = nodes_on_split(work_, walk_[a], walk_[b], a, b, n_);
     if (!half_ok(a, b, m) || !half_ok(b, a, m)) return std::nullopt;
+    if (!split_line_admissible(g_.p, g_.theta, a, b, m, admissibility_)) return std::nullopt;
     return m;
   }
 
@@ -544,6 +549,7 @@ class SplitSearch {
   double min_angle_ = kMinCutAngle;
   double min_half_area_ = kMinHalfArea;
   double min_half_quality_ = kMinHalfQuality;
+  Admissibility admissibility_;
 };
 
 }  // namespace
