@@ -98,6 +98,37 @@ class Cleanup {
     collect_quads(nodes, n);
     return worst_around();
   }
+  // Worst quality around the nodes and the two quads qa, qb (-1 if one is invalid).
+  double worst_near(const NodeId* nodes, int n, std::int32_t qa, std::int32_t qb) {
+    collect_quads(nodes, n);
+    around_.push_back(qa);
+    around_.push_back(qb);
+    return worst_around();
+  }
+  // Rewrites quads qa, qb as the hexagon H cut by its diagonal H[s]-H[s+3]:
+  // qa = H[s..s+3], qb = H[s+3..s+6], side 3 of each being the diagonal;
+  // ext[i] is the twin of the hexagon side H[i]->H[i+1] outside the pair.
+  // Valences are the caller's.
+  void write_hexagon(std::int32_t qa, std::int32_t qb, const std::array<NodeId, 6>& H,
+                     const std::array<std::int32_t, 6>& ext, int s) {
+    for (int i = 0; i < 4; ++i) {
+      t_.set_corner(qa, i, H[(s + i) % 6]);
+      t_.set_corner(qb, i, H[(s + 3 + i) % 6]);
+    }
+    for (int i = 0; i < 3; ++i) {
+      const std::int32_t ea = ext[(s + i) % 6], eb = ext[(s + 3 + i) % 6];
+      t_.set_twin(4 * qa + i, ea);
+      if (ea >= 0) t_.set_twin(ea, 4 * qa + i);
+      t_.set_twin(4 * qb + i, eb);
+      if (eb >= 0) t_.set_twin(eb, 4 * qb + i);
+    }
+    t_.set_twin(4 * qa + 3, 4 * qb + 3);
+    t_.set_twin(4 * qb + 3, 4 * qa + 3);
+    for (int i = 0; i < 4; ++i) {
+      t_.set_node_corner(H[(s + i) % 6], 4 * qa + i);
+      if (i > 0) t_.set_node_corner(H[(s + 3 + i) % 6], 4 * qb + i);
+    }
+  }
 
   bool has_edge(NodeId x, NodeId y) {
     if (!t_.star(x, star2_)) return true;
@@ -299,24 +330,8 @@ class Cleanup {
       }
       const std::size_t mark = t_.mark();
       const std::int32_t qa = qs[0], qb = qs[1];
-      for (int i = 0; i < 4; ++i) {
-        t_.set_corner(qa, i, H[(s + i) % 6]);
-        t_.set_corner(qb, i, H[(s + 3 + i) % 6]);
-      }
-      for (int i = 0; i < 3; ++i) {
-        const std::int32_t ea = ext[(s + i) % 6], eb = ext[(s + 3 + i) % 6];
-        t_.set_twin(4 * qa + i, ea);
-        if (ea >= 0) t_.set_twin(ea, 4 * qa + i);
-        t_.set_twin(4 * qb + i, eb);
-        if (eb >= 0) t_.set_twin(eb, 4 * qb + i);
-      }
-      t_.set_twin(4 * qa + 3, 4 * qb + 3);
-      t_.set_twin(4 * qb + 3, 4 * qa + 3);
+      write_hexagon(qa, qb, H, ext, s);
       t_.set_dead(qs[2]);
-      for (int i = 0; i < 4; ++i) {
-        t_.set_node_corner(H[(s + i) % 6], 4 * qa + i);
-        if (i > 0) t_.set_node_corner(H[(s + 3 + i) % 6], 4 * qb + i);
-      }
       for (int i = 0; i < 6; ++i) {
         const bool on_diag = i == s || i == s + 3;
         const int d = (i % 2 == 0) ? (on_diag ? 0 : -1) : (on_diag ? 1 : 0);
@@ -325,12 +340,7 @@ class Cleanup {
       t_.set_node_corner(v, -1);
       t_.set_valence(v, 0);
       relax(hex_free.data(), nfree);
-      auto after_move = [&]() {
-        collect_quads(hex_free.data(), nfree);
-        around_.push_back(qa);
-        around_.push_back(qb);
-        return worst_around();
-      };
+      auto after_move = [&]() { return worst_near(hex_free.data(), nfree, qa, qb); };
       // Stricter than the other moves: the smoothers recover less around the two larger quads.
       auto ok_now = [&](double after) { return after > 0.0 && after >= std::min(before, std::max(floor_, kRemovalFloor)); };
       double after = after_move();
@@ -412,42 +422,17 @@ class Cleanup {
       if (t_.work.fixed[x] && t_.work.fixed[y]) continue;  // keep input nodes' edges to the interior
       if (has_edge_any(x, y)) continue;
       if (before < -1.0) {
-        collect_quads(hex_free.data(), nfree);
-        around_.push_back(q1);
-        around_.push_back(q2);
-        before = worst_around();
+        before = worst_near(hex_free.data(), nfree, q1, q2);
         if (before < 0.0) return false;
       }
       const std::size_t mark = t_.mark();
-      // Quad A = H[s..s+3] in q1, quad B = H[s+3..s+6] in q2; side 3 of each is the new diagonal.
-      for (int i = 0; i < 4; ++i) {
-        t_.set_corner(q1, i, H[(s + i) % 6]);
-        t_.set_corner(q2, i, H[(s + 3 + i) % 6]);
-      }
-      for (int i = 0; i < 3; ++i) {
-        const std::int32_t ea = ext[(s + i) % 6], eb = ext[(s + 3 + i) % 6];
-        t_.set_twin(4 * q1 + i, ea);
-        if (ea >= 0) t_.set_twin(ea, 4 * q1 + i);
-        t_.set_twin(4 * q2 + i, eb);
-        if (eb >= 0) t_.set_twin(eb, 4 * q2 + i);
-      }
-      t_.set_twin(4 * q1 + 3, 4 * q2 + 3);
-      t_.set_twin(4 * q2 + 3, 4 * q1 + 3);
-      for (int i = 0; i < 4; ++i) {
-        t_.set_node_corner(H[(s + i) % 6], 4 * q1 + i);
-        if (i > 0) t_.set_node_corner(H[(s + 3 + i) % 6], 4 * q2 + i);
-      }
+      write_hexagon(q1, q2, H, ext, s);  // the new diagonal H[s]-H[s+3]
       t_.set_valence(a, t_.valence[a] - 1);
       t_.set_valence(b, t_.valence[b] - 1);
       t_.set_valence(x, t_.valence[x] + 1);
       t_.set_valence(y, t_.valence[y] + 1);
       relax(hex_free.data(), nfree);
-      auto after_move = [&]() {
-        collect_quads(hex_free.data(), nfree);
-        around_.push_back(q1);
-        around_.push_back(q2);
-        return worst_around();
-      };
+      auto after_move = [&]() { return worst_near(hex_free.data(), nfree, q1, q2); };
       auto ok_now = [&](double after) {
         if (rescue_only) return after > 0.0 && after >= before + kSwapGain && after >= std::min(kRescueBelow, before + 0.2);
         if (gain > 0.0) return accept(before, after);
