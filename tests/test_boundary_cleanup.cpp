@@ -14,23 +14,12 @@
 #include "core/work_mesh.hpp"
 #include "smooth/quality_optimization.hpp"
 #include "smooth/quality_stages.hpp"
+#include "support/work_mesh_grid.hpp"
 
 namespace quadsplit::detail {
 namespace {
 
-WorkMesh grid(int n) {
-  WorkMesh w;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i)
-      w.add_node({static_cast<double>(i), static_cast<double>(j)}, 1.0, i == 0 || j == 0 || i == n || j == n, 4);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const NodeId a = j * (n + 1) + i;
-      w.quads.push_back({a, a + 1, a + n + 2, a + n + 1});
-    }
-  w.clearance = 1e-9;
-  return w;
-}
+WorkMesh grid(int n) { return quadsplit::testing::work_mesh_grid(n); }
 
 // Smallest corner sine over every corner of every quad, optionally skipping one (quad, corner).
 double min_corner_sine(const WorkMesh& w, int skip_quad = -1, NodeId skip_node = -1) {

@@ -20,6 +20,7 @@
 #include "smooth/node_rings.hpp"
 #include "smooth/quality_stages.hpp"
 #include "smooth/smoothing_sweeps.hpp"
+#include "support/work_mesh_grid.hpp"
 
 namespace {
 
@@ -109,20 +110,7 @@ TEST(QualityStages, BadOptionsAreInputErrors) {
 namespace quadsplit::detail {
 namespace {
 
-// An n x n grid of unit cells; boundary nodes fixed.
-WorkMesh grid(int n) {
-  WorkMesh w;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i)
-      w.add_node({static_cast<double>(i), static_cast<double>(j)}, 1.0, i == 0 || j == 0 || i == n || j == n, 4);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const NodeId a = j * (n + 1) + i;
-      w.quads.push_back({a, a + 1, a + n + 2, a + n + 1});
-    }
-  w.clearance = 1e-9;
-  return w;
-}
+WorkMesh grid(int n) { return quadsplit::testing::work_mesh_grid(n); }
 
 TEST(NodeRings, SlotsListTheQuadsCounterClockwise) {
   const WorkMesh w = grid(3);
