@@ -91,7 +91,8 @@ int run_check(const CheckCommand& cmd) {
   }
   if (mesh.quads.empty()) report.problems.insert(report.problems.begin(), "no quads in the mesh");
   const bool valid = report.ok();
-  const QualitySummary q = summarize_quality(mesh);
+  const QualityOverview overview = quality_overview(mesh, 0);
+  const QualitySummary& q = overview.summary;
   const std::vector<WorstQuad> worst = worst_quads(mesh, worst_count);
   const auto file_id = [&](std::size_t quad) { return quad < info.quad_ids.size() ? info.quad_ids[quad] : static_cast<long long>(quad); };
 
@@ -143,8 +144,8 @@ int run_check(const CheckCommand& cmd) {
       list.push_back({{"id", file_id(w.quad)}, {"scaled_jacobian", w.scaled_jacobian}, {"centre", {w.centre.x, w.centre.y}}});
     }
     json["worst_quads"] = list;
-    json["histograms"] = {{"scaled_jacobian", histogram_json(scaled_jacobian_histogram(mesh))},
-                          {"angle_deg", histogram_json(angle_histogram(mesh))}};
+    json["histograms"] = {{"scaled_jacobian", histogram_json(overview.scaled_jacobian)},
+                          {"angle_deg", histogram_json(overview.angle_deg)}};
     try {
       write_file_atomic(cmd.report, [&](std::ostream& out) { out << json.dump(2) << '\n'; });
     } catch (const std::exception& e) {

@@ -136,20 +136,19 @@ long long peak_memory_bytes() {
 }
 
 /// The REPORT.json document; key order is part of the contract.
-nlohmann::ordered_json make_report(const quadsplit::QuadMesh& mesh, const quadsplit::QualitySummary& q,
+nlohmann::ordered_json make_report(const quadsplit::QuadMesh& mesh, const quadsplit::QualityOverview& q,
                                    const Timings& t) {
   nlohmann::ordered_json report;
   report["nodes"] = mesh.nodes.size();
   report["quads"] = mesh.quads.size();
   report["boundary_edges"] = mesh.boundary_edges.size();
   report["time_s"] = {{"read", t.read}, {"mesh", t.mesh}, {"smooth", t.smooth}, {"write", t.write}};
-  report["quality"] = quality_json(q);
+  report["quality"] = quality_json(q.summary);
   const auto histogram = [](const quadsplit::Histogram& h) {
     return nlohmann::ordered_json{
         {"min", h.min}, {"max", h.max}, {"counts", h.counts}, {"below", h.below}, {"above", h.above}};
   };
-  report["histograms"] = {{"scaled_jacobian", histogram(quadsplit::scaled_jacobian_histogram(mesh))},
-                          {"angle_deg", histogram(quadsplit::angle_histogram(mesh))}};
+  report["histograms"] = {{"scaled_jacobian", histogram(q.scaled_jacobian)}, {"angle_deg", histogram(q.angle_deg)}};
   nlohmann::ordered_json stages = nlohmann::ordered_json::array();
   for (const quadsplit::StageReport& st : mesh.stages)
     stages.push_back({{"name", st.name},
@@ -185,9 +184,10 @@ void run_mesh(const MeshCommand& cmd) {
   quadsplit::write_mesh(mesh, cmd.output, output_format(cmd), write_options(cmd));
   timings.write = seconds_since(start);
 
-  const quadsplit::QualitySummary quality = quadsplit::summarize_quality(mesh);
+  const quadsplit::QualityOverview overview = quadsplit::quality_overview(mesh, cmd.threads);
+  const quadsplit::QualitySummary& quality = overview.summary;
   if (!cmd.report.empty()) {
-    const auto report = make_report(mesh, quality, timings);
+    const auto report = make_report(mesh, overview, timings);
     quadsplit::write_file_atomic(cmd.report, [&](std::ostream& out) { out << report.dump(2) << '\n'; });
   }
   std::cout << std::fixed << std::setprecision(3) << mesh.quads.size() << " quads, " << mesh.nodes.size()

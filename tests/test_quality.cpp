@@ -160,5 +160,83 @@ TEST(quality_summary, irregular_fraction_is_over_interior_nodes_only) {
   EXPECT_EQ(summarize_quality(m).irregular_vertex_fraction, 0.5);
 }
 
+
+// A grid of 230 x 230 quads (more than one of the overview's chunks) whose
+// interior nodes are shifted pseudo-randomly, with one dart (non-convex)
+// quad and one degenerate quad, so every branch of the pass is used.
+QuadMesh irregular_sample() {
+  QuadMesh m = grid(230);
+  std::uint64_t state = 12345;
+  const auto next = [&state] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) / 9007199254740992.0 - 0.5;
+  };
+  for (int j = 1; j < 230; ++j)
+    for (int i = 1; i < 230; ++i) {
+      Point& p = m.nodes[static_cast<std::size_t>(j * 231 + i)];
+      p.x += 0.6 * next();
+      p.y += 0.6 * next();
+    }
+  const auto base = static_cast<std::int32_t>(m.nodes.size());
+  m.nodes.insert(m.nodes.end(), dart.begin(), dart.end());
+  m.quads.push_back({base, base + 1, base + 2, base + 3});
+  m.nodes.insert(m.nodes.end(), {{0, 0}, {0, 0}, {1, 0}, {1, 1}});
+  m.quads.push_back({base + 4, base + 5, base + 6, base + 7});
+  return m;
+}
+
+TEST(quality_overview, equals_the_per_quad_functions_and_the_histograms) {
+  const QuadMesh m = irregular_sample();
+  const QualityOverview o = quality_overview(m, 1);
+  double min_sj = 2.0, lo = 360.0, hi = 0.0, max_ar = 0.0, sj_sum = 0.0;
+  std::size_t within = 0;
+  for (std::size_t i = 0; i < m.quads.size(); ++i) {
+    const auto q = quad_points(m, i);
+    const double sj = scaled_jacobian(q);
+    min_sj = std::min(min_sj, sj);
+    sj_sum += sj;
+    const auto [a, b] = angle_range_deg(q);
+    lo = std::min(lo, a);
+    hi = std::max(hi, b);
+    if (a >= 45.0 && b <= 135.0) ++within;
+    max_ar = std::max(max_ar, aspect_ratio(q));
+  }
+  EXPECT_EQ(o.summary.min_scaled_jacobian, min_sj);
+  EXPECT_EQ(o.summary.min_angle_deg, lo);
+  EXPECT_EQ(o.summary.max_angle_deg, hi);
+  EXPECT_GT(hi, 180.0);  // the dart's reflex corner
+  EXPECT_EQ(o.summary.max_aspect_ratio, max_ar);
+  EXPECT_EQ(o.summary.fraction_angles_45_135, static_cast<double>(within) / static_cast<double>(m.quads.size()));
+  EXPECT_NEAR(o.summary.mean_scaled_jacobian, sj_sum / static_cast<double>(m.quads.size()), 1e-12);
+  const Histogram sj = scaled_jacobian_histogram(m), angle = angle_histogram(m);
+  EXPECT_EQ(o.scaled_jacobian.counts, sj.counts);
+  EXPECT_EQ(o.scaled_jacobian.below, sj.below);
+  EXPECT_EQ(o.angle_deg.counts, angle.counts);
+  EXPECT_EQ(o.angle_deg.above, angle.above);
+  EXPECT_GT(o.angle_deg.above, 0u);
+  EXPECT_EQ(o.summary.irregular_vertex_fraction, 0.0);  // a perturbed grid keeps valence 4
+}
+
+TEST(quality_overview, is_the_same_for_every_thread_count) {
+  const QuadMesh m = irregular_sample();
+  const QualityOverview a = quality_overview(m, 1);
+  for (int threads : {2, 3, 0}) {
+    const QualityOverview b = quality_overview(m, threads);
+    EXPECT_EQ(a.summary.mean_scaled_jacobian, b.summary.mean_scaled_jacobian) << threads;  // bit for bit
+    EXPECT_EQ(a.summary.mean_aspect_ratio, b.summary.mean_aspect_ratio) << threads;
+    EXPECT_EQ(a.summary.p5_scaled_jacobian, b.summary.p5_scaled_jacobian) << threads;
+    EXPECT_EQ(a.summary.irregular_vertex_fraction, b.summary.irregular_vertex_fraction) << threads;
+    EXPECT_EQ(a.scaled_jacobian.counts, b.scaled_jacobian.counts) << threads;
+    EXPECT_EQ(a.angle_deg.counts, b.angle_deg.counts) << threads;
+  }
+}
+
+TEST(quality_overview, empty_mesh_has_empty_histograms) {
+  const QualityOverview o = quality_overview(QuadMesh{}, 2);
+  EXPECT_EQ(o.scaled_jacobian.counts.size(), 20u);
+  EXPECT_EQ(o.angle_deg.counts.size(), 36u);
+  EXPECT_EQ(o.summary.min_scaled_jacobian, 0.0);
+}
+
 }  // namespace
 }  // namespace quadsplit

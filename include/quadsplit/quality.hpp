@@ -69,4 +69,18 @@ Histogram scaled_jacobian_histogram(const QuadMesh& mesh, std::size_t bins = 20)
 /// (reflex corners of non-convex quads are counted in `above`).
 Histogram angle_histogram(const QuadMesh& mesh, std::size_t bins = 36);
 
+/// The summary and both histograms (default bins) from one pass over the
+/// quads (each corner's angle and scaled Jacobian computed once), the quads
+/// cut into fixed chunks shared by `threads` threads (0 = every core). The
+/// chunks do not depend on the thread count and their partial sums are added
+/// in chunk order, so the result is the same for every thread count; it
+/// equals summarize_quality and the two histogram functions (the mean up to
+/// the order of the additions).
+struct QualityOverview {
+  QualitySummary summary;
+  Histogram scaled_jacobian;
+  Histogram angle_deg;
+};
+QualityOverview quality_overview(const QuadMesh& mesh, int threads = 1);
+
 }  // namespace quadsplit
