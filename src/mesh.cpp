@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <string>
 
+#include "cleanup/best_of_stages.hpp"
 #include "domain/prepare_domain.hpp"
 #include "domain/quad_estimate.hpp"
 #include "quadsplit/check.hpp"
@@ -90,7 +91,7 @@ QuadMesh mesh_scaled(const Domain& domain, const MeshOptions& options) {
   detail::split_all(prep.loops, work, options, prep.diagonal);
   const double mesh_s = seconds_since(t0);
   const auto t1 = Clock::now();
-  std::vector<StageReport> stages = detail::improve_quality(work, options);
+  std::vector<StageReport> stages = detail::improve_quality_best_of(work, options);
   QuadMesh out = to_quad_mesh(work, prep, domain);
   out.stages = std::move(stages);
   out.times.mesh = mesh_s;

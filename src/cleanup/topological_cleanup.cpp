@@ -23,12 +23,16 @@ constexpr double kRescueBelow = 0.5;
 // A node elimination may lower the worst quad around it only down to this (or the mesh minimum).
 constexpr double kRemovalFloor = 0.75;
 
-// Irregular nodes first (the share users see), then how far they are from 4.
-int irregularity(std::int32_t valence) { return (valence != 4 ? 64 : 0) + (valence - 4) * (valence - 4); }
+// With CleanupRules::high_valence_above = k, each quad above k at a free
+// node costs this much more: more than a boundary node gains by handing a
+// quad to the interior (kBoundaryWeight), so the boundary moves do not pile
+// quads onto one interior node (gmsh_stator had a valence-7 node fanned into
+// 0.53 quads beside a straight boundary).
+constexpr int kHighValenceStep = 48;
 
 class Cleanup {
  public:
-  Cleanup(WorkMesh& work, double mesh_min) : t_(work) {
+  Cleanup(WorkMesh& work, double mesh_min, const CleanupRules& rules) : t_(work), rules_(rules) {
     double m = mesh_min;
     if (m < -1.0) {
       m = 2.0;
@@ -65,7 +69,15 @@ class Cleanup {
 
  private:
   QuadTopology t_;
+  CleanupRules rules_;
   double floor_ = kFloor;
+
+  // Irregular nodes first (the share users see), then how far they are from 4.
+  int irregularity(std::int32_t valence) const {
+    const int high = rules_.high_valence_above;
+    return (valence != 4 ? 64 : 0) + (valence - 4) * (valence - 4) +
+           (high > 0 && valence > high ? kHighValenceStep * (valence - high) : 0);
+  }
   std::vector<std::int32_t> star_, star2_, around_, polish_quads_;
 
   double quality(const Quad& q) const {
@@ -300,7 +312,7 @@ class Cleanup {
     // (two larger quads there cost more worst quality than the smoothers recover).
     bool at_boundary = false;
     for (NodeId u : H) at_boundary = at_boundary || !t_.free[u];
-    if (!at_boundary) return false;
+    if (!at_boundary || !rules_.boundary_moves) return false;
     double before = -2.0;
     for (int s = 0; s < 3; ++s) {
       // Diagonal H[s] - H[s+3]; the n's (even positions) not on it lose a quad, the o on it gains one.
@@ -371,6 +383,7 @@ class Cleanup {
     const std::array<NodeId, 6> H = {b, Q1[(k1 + 2) % 4], Q1[(k1 + 3) % 4], a, Q2[(k2 + 2) % 4], Q2[(k2 + 3) % 4]};
     bool at_boundary = false;
     for (NodeId v : H) at_boundary = at_boundary || !t_.free[v];
+    if (at_boundary && !rules_.boundary_moves) return false;
     const double base = cost(a, t_.valence[a] - 1) - cost(a, t_.valence[a]) + cost(b, t_.valence[b] - 1) -
                         cost(b, t_.valence[b]);
     double gains[3] = {0, -1e300, -1e300};
@@ -457,7 +470,7 @@ class Cleanup {
 
 }  // namespace
 
-CleanupStats topological_cleanup(WorkMesh& work, int passes, double mesh_min) {
+CleanupStats topological_cleanup(WorkMesh& work, int passes, double mesh_min, const CleanupRules& rules) {
   if (work.quads.empty() || passes <= 0) return {};
   // Every move needs an irregular free node; without one (a structured
   // mesh) one counting pass is all it costs.
@@ -469,7 +482,7 @@ CleanupStats topological_cleanup(WorkMesh& work, int passes, double mesh_min) {
     for (std::size_t v = 0; v < work.size() && !any; ++v) any = !work.fixed[v] && count[v] != 0 && count[v] != 4;
     if (!any) return {};
   }
-  Cleanup c(work, mesh_min);
+  Cleanup c(work, mesh_min, rules);
   return c.run(passes);
 }
 

@@ -15,6 +15,17 @@ struct CleanupStats {
   int passes = 0;
 };
 
+/// Variants of the move rules (the defaults are the documented ones; the
+/// others are alternatives that improve_quality_best_of tries).
+struct CleanupRules {
+  /// If > 0: every quad above this valence at a free node costs 48 more, so
+  /// no move piles quads onto one interior node.
+  int high_valence_above = 0;
+  /// false: no move that involves a boundary or input node (only interior
+  /// collapses and rotations).
+  bool boundary_moves = true;
+};
+
 /// Up to `passes` passes over the mesh, each in quad order:
 /// - diagonal collapse: a quad whose opposite corners a, c are interior nodes
 ///   of valence 3 is removed and c merged into a (a becomes regular; the
@@ -33,6 +44,7 @@ struct CleanupStats {
 /// fill 360 degrees. Dead quads are removed at the end; merged nodes stay
 /// in work.pts unused. O(quads) per pass.
 /// `mesh_min` is the mesh's minimum scaled Jacobian if known (computed when below -1).
-CleanupStats topological_cleanup(WorkMesh& work, int passes = 3, double mesh_min = -2.0);
+CleanupStats topological_cleanup(WorkMesh& work, int passes = 3, double mesh_min = -2.0,
+                                 const CleanupRules& rules = {});
 
 }  // namespace quadsplit::detail

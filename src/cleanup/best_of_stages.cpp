@@ -1,0 +1,94 @@
+#include "cleanup/best_of_stages.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <utility>
+
+#include "cleanup/topological_cleanup.hpp"
+#include "smooth/quality_stages.hpp"
+
+namespace quadsplit::detail {
+
+IrregularCount count_irregular(const WorkMesh& work) {
+  std::vector<std::int32_t> count(work.size(), 0);
+  std::vector<std::uint64_t> edges;
+  edges.reserve(4 * work.quads.size());
+  for (const Quad& q : work.quads)
+    for (int k = 0; k < 4; ++k) {
+      const auto a = static_cast<std::uint32_t>(q[k]), b = static_cast<std::uint32_t>(q[(k + 1) % 4]);
+      ++count[q[k]];
+      edges.push_back((std::uint64_t{std::min(a, b)} << 32) | std::max(a, b));
+    }
+  std::sort(edges.begin(), edges.end());
+  std::vector<std::uint8_t> on_boundary(work.size(), 0);
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    while (j < edges.size() && edges[j] == edges[i]) ++j;
+    if (j - i == 1) on_boundary[edges[i] >> 32] = on_boundary[edges[i] & 0xffffffffu] = 1;
+    i = j;
+  }
+  IrregularCount c;
+  for (std::size_t v = 0; v < work.size(); ++v)
+    if (count[v] > 0 && !on_boundary[v]) {
+      ++c.interior;
+      if (count[v] != 4) ++c.irregular;
+    }
+  return c;
+}
+
+namespace {
+
+struct Outcome {
+  double min_sj;
+  std::size_t irregular;
+};
+
+Outcome judge(const WorkMesh& work, int threads) { return {min_scaled_jacobian(work, threads), count_irregular(work).irregular}; }
+
+bool better(const Outcome& a, const Outcome& b) {
+  constexpr double kEps = 1e-9;
+  return (a.min_sj > b.min_sj + kEps && a.irregular <= b.irregular) ||
+         (a.min_sj >= b.min_sj - kEps && a.irregular < b.irregular);
+}
+
+}  // namespace
+
+std::vector<StageReport> improve_quality_best_of(WorkMesh& work, const MeshOptions& options) {
+  const bool alternatives = options.cleanup && options.smooth_sweeps > 0 && !work.quads.empty() &&
+                            work.quads.size() <= kBestOfMaxQuads;
+  if (!alternatives) return improve_quality(work, options);
+  const WorkMesh split = work;
+  std::vector<StageReport> stages = improve_quality(work, options);
+  Outcome best = judge(work, options.threads);
+
+  // The alternatives: no quad piled onto an interior node above valence 5;
+  // no boundary moves at all.
+  CleanupRules rules[2];
+  rules[0].high_valence_above = 5;
+  rules[1].boundary_moves = false;
+  MeshOptions rest = options;
+  rest.cleanup = false;
+  for (const CleanupRules& r : rules) {
+    WorkMesh alt = split;
+    const auto start = std::chrono::steady_clock::now();
+    StageReport cleanup;
+    cleanup.name = "cleanup";
+    cleanup.min_sj_before = min_scaled_jacobian(alt, options.threads);
+    const CleanupStats s = topological_cleanup(alt, 3, cleanup.min_sj_before, r);
+    cleanup.moves = s.collapses + s.swaps + s.removals;
+    cleanup.min_sj_after = min_scaled_jacobian(alt, options.threads);
+    cleanup.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::vector<StageReport> alt_stages = improve_quality(alt, rest);
+    const Outcome o = judge(alt, options.threads);
+    if (!better(o, best)) continue;
+    best = o;
+    work = std::move(alt);
+    stages.clear();
+    stages.push_back(cleanup);
+    stages.insert(stages.end(), alt_stages.begin(), alt_stages.end());
+  }
+  return stages;
+}
+
+}  // namespace quadsplit::detail

@@ -1,0 +1,33 @@
+#pragma once
+// The quality stages, run more than once on small meshes with different
+// clean-up rules, keeping the best final mesh: the stages are greedy, and a
+// different clean-up leaves the smoothers a different local optimum.
+
+#include <cstddef>
+#include <vector>
+
+#include "core/work_mesh.hpp"
+#include "quadsplit/mesh.hpp"
+
+namespace quadsplit::detail {
+
+/// Meshes up to this many quads (after splitting) get the alternatives.
+inline constexpr std::size_t kBestOfMaxQuads = 25000;
+
+/// Irregular interior nodes of a mesh: nodes of its quads that are on no
+/// edge used by one quad only, and have a quad count other than 4.
+struct IrregularCount {
+  std::size_t interior = 0;
+  std::size_t irregular = 0;
+};
+IrregularCount count_irregular(const WorkMesh& work);
+
+/// improve_quality(work, options), and, if the clean-up is on, smoothing is
+/// on and the mesh has at most kBestOfMaxQuads quads, the same stages after
+/// each alternative clean-up (CleanupRules variants). An alternative replaces
+/// the result only if its final minimum scaled Jacobian is higher and its
+/// irregular count not higher, or its minimum is not lower and its irregular
+/// count is lower. The stage reports are those of the mesh returned.
+std::vector<StageReport> improve_quality_best_of(WorkMesh& work, const MeshOptions& options);
+
+}  // namespace quadsplit::detail

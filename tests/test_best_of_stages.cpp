@@ -1,0 +1,117 @@
+// The best-of choice between clean-up variants (src/cleanup/best_of_stages.*)
+// and the variant rules themselves: the count it judges by, that it is never
+// worse than the default stages on any end-to-end input, and that
+// "no boundary moves" leaves every boundary node's quads alone.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "cleanup/best_of_stages.hpp"
+#include "cleanup/topological_cleanup.hpp"
+#include "core/work_mesh.hpp"
+#include "domain/prepare_domain.hpp"
+#include "quadsplit/quadsplit.hpp"
+#include "smooth/quality_stages.hpp"
+#include "split/recursive_split.hpp"
+#include "support/work_mesh_grid.hpp"
+
+namespace quadsplit::detail {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> e2e_inputs() {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(fs::path(QUADSPLIT_TEST_DATA) / "e2e"))
+    if (e.path().extension() == ".poly") out.push_back(e.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The split mesh of an input, before any quality stage.
+WorkMesh split_mesh(const std::string& path) {
+  const Domain domain = read_domain(path);
+  WorkMesh work;
+  const PreparedDomain prep = prepare_domain(domain, work);
+  split_all(prep.loops, work, MeshOptions{}, prep.diagonal);
+  return work;
+}
+
+TEST(CountIrregular, GridHasOnlyRegularInteriorNodes) {
+  const IrregularCount c = count_irregular(quadsplit::testing::work_mesh_grid(4));
+  EXPECT_EQ(c.interior, 9u);
+  EXPECT_EQ(c.irregular, 0u);
+}
+
+TEST(CountIrregular, HexagonOfThreeQuadsHasOneIrregularCentre) {
+  // A regular hexagon cut into three quads at its centre (node 6): the
+  // centre is interior with 3 quads, the six corners are on the boundary.
+  WorkMesh w;
+  for (int k = 0; k < 6; ++k) {
+    const double a = k * 3.14159265358979323846 / 3.0;
+    w.add_node({std::cos(a), std::sin(a)}, 1.0, true, 2);
+  }
+  w.add_node({0.0, 0.0}, 1.0, false, 4);
+  w.quads = {{6, 0, 1, 2}, {6, 2, 3, 4}, {6, 4, 5, 0}};
+  const IrregularCount c = count_irregular(w);
+  EXPECT_EQ(c.interior, 1u);
+  EXPECT_EQ(c.irregular, 1u);
+  // Unused nodes (merged away by the clean-up) do not count.
+  w.add_node({5.0, 5.0}, 1.0, false, 4);
+  EXPECT_EQ(count_irregular(w).interior, 1u);
+}
+
+class EveryE2e : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryE2e, BestOfIsNeverWorseThanTheDefaultStages) {
+  const WorkMesh split = split_mesh(GetParam());
+  ASSERT_LE(split.quads.size(), kBestOfMaxQuads);
+  WorkMesh plain = split, best = split;
+  const MeshOptions o;
+  improve_quality(plain, o);
+  const std::vector<StageReport> stages = improve_quality_best_of(best, o);
+  const double sj_plain = min_scaled_jacobian(plain), sj_best = min_scaled_jacobian(best);
+  const IrregularCount ip = count_irregular(plain), ib = count_irregular(best);
+  EXPECT_GE(sj_best, sj_plain - 1e-9);
+  EXPECT_LE(ib.irregular, ip.irregular);
+  // The reports are those of the mesh returned.
+  ASSERT_EQ(stages.size(), 3u);
+  EXPECT_EQ(stages.front().name, "cleanup");
+  EXPECT_DOUBLE_EQ(stages.back().min_sj_after, sj_best);
+  for (const StageReport& s : stages) EXPECT_GE(s.min_sj_after, s.min_sj_before) << s.name;
+}
+
+TEST_P(EveryE2e, WithoutBoundaryMovesNoBoundaryNodeChangesItsQuadCount) {
+  WorkMesh w = split_mesh(GetParam());
+  const auto counts = [](const WorkMesh& m) {
+    std::vector<int> c(m.size(), 0);
+    for (const Quad& q : m.quads)
+      for (NodeId v : q) ++c[v];
+    return c;
+  };
+  const std::vector<int> before = counts(w);
+  CleanupRules r;
+  r.boundary_moves = false;
+  topological_cleanup(w, 3, -2.0, r);
+  const std::vector<int> after = counts(w);
+  for (std::size_t v = 0; v < w.size(); ++v)
+    if (w.fixed[v]) {
+      EXPECT_EQ(after[v], before[v]) << GetParam() << " node " << v;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Inputs, EveryE2e, ::testing::ValuesIn(e2e_inputs()),
+                         [](const ::testing::TestParamInfo<std::string>& tp) {
+                           std::string name = fs::path(tp.param).stem().string();
+                           for (char& c : name)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace quadsplit::detail
