@@ -1,7 +1,7 @@
 // The best-of choice between clean-up variants (src/cleanup/best_of_stages.*)
 // and the variant rules themselves: the count it judges by, that it is never
 // worse than the default stages on any end-to-end input, and that
-// "no boundary moves" leaves every boundary node's quads alone.
+// the high-valence rule leaves no more crowded interior nodes than the default rules.
 
 #include <gtest/gtest.h>
 
@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cleanup/best_of_stages.hpp"
@@ -86,23 +87,38 @@ TEST_P(EveryE2e, BestOfIsNeverWorseThanTheDefaultStages) {
   for (const StageReport& s : stages) EXPECT_GE(s.min_sj_after, s.min_sj_before) << s.name;
 }
 
-TEST_P(EveryE2e, WithoutBoundaryMovesNoBoundaryNodeChangesItsQuadCount) {
-  WorkMesh w = split_mesh(GetParam());
-  const auto counts = [](const WorkMesh& m) {
-    std::vector<int> c(m.size(), 0);
-    for (const Quad& q : m.quads)
-      for (NodeId v : q) ++c[v];
-    return c;
-  };
-  const std::vector<int> before = counts(w);
+// Free nodes with more than `above` quads.
+std::size_t crowded_nodes(const WorkMesh& m, int above) {
+  std::vector<int> c(m.size(), 0);
+  for (const Quad& q : m.quads)
+    for (NodeId v : q) ++c[v];
+  std::size_t n = 0;
+  for (std::size_t v = 0; v < m.size(); ++v) n += !m.fixed[v] && c[v] > above ? 1 : 0;
+  return n;
+}
+
+// Default rules and the valence-4 rule on an input's split mesh: the number
+// of free nodes with more than 4 quads after each (and neither lowers the minimum).
+std::pair<std::size_t, std::size_t> crowded_after_cleanup(const std::string& path) {
+  const WorkMesh split = split_mesh(path);
+  WorkMesh plain = split, ruled = split;
+  topological_cleanup(plain, 3);
   CleanupRules r;
-  r.boundary_moves = false;
-  topological_cleanup(w, 3, -2.0, r);
-  const std::vector<int> after = counts(w);
-  for (std::size_t v = 0; v < w.size(); ++v)
-    if (w.fixed[v]) {
-      EXPECT_EQ(after[v], before[v]) << GetParam() << " node " << v;
-    }
+  r.high_valence_above = 4;
+  topological_cleanup(ruled, 3, -2.0, r);
+  EXPECT_GE(min_scaled_jacobian(ruled), min_scaled_jacobian(split)) << path;
+  return {crowded_nodes(plain, 4), crowded_nodes(ruled, 4)};
+}
+
+TEST_P(EveryE2e, HighValenceRuleLeavesNoMoreCrowdedNodes) {
+  const auto [plain, ruled] = crowded_after_cleanup(GetParam());
+  EXPECT_LE(ruled, plain);
+}
+
+TEST(HighValenceRule, LeavesFewerValenceFiveNodesAroundAnEccentricHole) {
+  // Default rules: 20 free nodes with 5 or more quads, the rule: 18.
+  const auto [plain, ruled] = crowded_after_cleanup(std::string(QUADSPLIT_TEST_DATA) + "/e2e/circle_eccentric_hole.poly");
+  EXPECT_LT(ruled, plain);
 }
 
 INSTANTIATE_TEST_SUITE_P(Inputs, EveryE2e, ::testing::ValuesIn(e2e_inputs()),

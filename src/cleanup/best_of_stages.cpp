@@ -62,11 +62,12 @@ std::vector<StageReport> improve_quality_best_of(WorkMesh& work, const MeshOptio
   std::vector<StageReport> stages = improve_quality(work, options);
   Outcome best = judge(work, options.threads);
 
-  // The alternatives: no quad piled onto an interior node above valence 5;
-  // no boundary moves at all.
+  // The alternatives: quads piled onto an interior node above valence 5
+  // (or 4) made expensive. (Without the boundary moves at all never won on
+  // the development cases: up to 50 % more irregular nodes.)
   CleanupRules rules[2];
   rules[0].high_valence_above = 5;
-  rules[1].boundary_moves = false;
+  rules[1].high_valence_above = 4;
   MeshOptions rest = options;
   rest.cleanup = false;
   for (const CleanupRules& r : rules) {

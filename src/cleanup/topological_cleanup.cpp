@@ -312,7 +312,7 @@ class Cleanup {
     // (two larger quads there cost more worst quality than the smoothers recover).
     bool at_boundary = false;
     for (NodeId u : H) at_boundary = at_boundary || !t_.free[u];
-    if (!at_boundary || !rules_.boundary_moves) return false;
+    if (!at_boundary) return false;
     double before = -2.0;
     for (int s = 0; s < 3; ++s) {
       // Diagonal H[s] - H[s+3]; the n's (even positions) not on it lose a quad, the o on it gains one.
@@ -383,7 +383,6 @@ class Cleanup {
     const std::array<NodeId, 6> H = {b, Q1[(k1 + 2) % 4], Q1[(k1 + 3) % 4], a, Q2[(k2 + 2) % 4], Q2[(k2 + 3) % 4]};
     bool at_boundary = false;
     for (NodeId v : H) at_boundary = at_boundary || !t_.free[v];
-    if (at_boundary && !rules_.boundary_moves) return false;
     const double base = cost(a, t_.valence[a] - 1) - cost(a, t_.valence[a]) + cost(b, t_.valence[b] - 1) -
                         cost(b, t_.valence[b]);
     double gains[3] = {0, -1e300, -1e300};

@@ -21,9 +21,6 @@ struct CleanupRules {
   /// If > 0: every quad above this valence at a free node costs 48 more, so
   /// no move piles quads onto one interior node.
   int high_valence_above = 0;
-  /// false: no move that involves a boundary or input node (only interior
-  /// collapses and rotations).
-  bool boundary_moves = true;
 };
 
 /// Up to `passes` passes over the mesh, each in quad order:
