@@ -1,6 +1,7 @@
 // The best-of choice between clean-up variants (src/cleanup/best_of_stages.*)
 // and the variant rules themselves: the count it judges by, that it is never
-// worse than the default stages on any end-to-end input, and that
+// worse than the default stages on any end-to-end input (min SJ, irregular
+// nodes, quads below 0.5), and that
 // the high-valence rule leaves no more crowded interior nodes than the default rules.
 
 #include <gtest/gtest.h>
@@ -67,6 +68,12 @@ TEST(CountIrregular, HexagonOfThreeQuadsHasOneIrregularCentre) {
   EXPECT_EQ(count_irregular(w).interior, 1u);
 }
 
+std::size_t below_half(const WorkMesh& m) {
+  std::size_t n = 0;
+  for (const Quad& q : m.quads) n += scaled_jacobian({m.pts[q[0]], m.pts[q[1]], m.pts[q[2]], m.pts[q[3]]}) < 0.5 ? 1 : 0;
+  return n;
+}
+
 class EveryE2e : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryE2e, BestOfIsNeverWorseThanTheDefaultStages) {
@@ -80,6 +87,7 @@ TEST_P(EveryE2e, BestOfIsNeverWorseThanTheDefaultStages) {
   const IrregularCount ip = count_irregular(plain), ib = count_irregular(best);
   EXPECT_GE(sj_best, sj_plain - 1e-9);
   EXPECT_LE(ib.irregular, ip.irregular);
+  EXPECT_LE(below_half(best), below_half(plain));
   // The reports are those of the mesh returned.
   ASSERT_EQ(stages.size(), 3u);
   EXPECT_EQ(stages.front().name, "cleanup");

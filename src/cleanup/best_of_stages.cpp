@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "cleanup/topological_cleanup.hpp"
+#include "quadsplit/quality.hpp"
 #include "smooth/quality_stages.hpp"
 
 namespace quadsplit::detail {
@@ -42,14 +43,21 @@ namespace {
 struct Outcome {
   double min_sj;
   std::size_t irregular;
+  std::size_t below_half;  // quads with an angle outside 30-150 degrees (scaled Jacobian below 0.5)
 };
 
-Outcome judge(const WorkMesh& work, int threads) { return {min_scaled_jacobian(work, threads), count_irregular(work).irregular}; }
+Outcome judge(const WorkMesh& work, int threads) {
+  std::size_t bad = 0;
+  for (const Quad& q : work.quads)
+    bad += scaled_jacobian({work.pts[q[0]], work.pts[q[1]], work.pts[q[2]], work.pts[q[3]]}) < 0.5 ? 1 : 0;
+  return {min_scaled_jacobian(work, threads), count_irregular(work).irregular, bad};
+}
 
+// a is at least as good as b on all three counts and better on one.
 bool better(const Outcome& a, const Outcome& b) {
   constexpr double kEps = 1e-9;
-  return (a.min_sj > b.min_sj + kEps && a.irregular <= b.irregular) ||
-         (a.min_sj >= b.min_sj - kEps && a.irregular < b.irregular);
+  if (a.min_sj < b.min_sj - kEps || a.irregular > b.irregular || a.below_half > b.below_half) return false;
+  return a.min_sj > b.min_sj + kEps || a.irregular < b.irregular || a.below_half < b.below_half;
 }
 
 }  // namespace

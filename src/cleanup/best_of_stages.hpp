@@ -25,9 +25,9 @@ IrregularCount count_irregular(const WorkMesh& work);
 /// improve_quality(work, options), and, if the clean-up is on, smoothing is
 /// on and the mesh has at most kBestOfMaxQuads quads, the same stages after
 /// each alternative clean-up (CleanupRules variants). An alternative replaces
-/// the result only if its final minimum scaled Jacobian is higher and its
-/// irregular count not higher, or its minimum is not lower and its irregular
-/// count is lower. The stage reports are those of the mesh returned.
+/// the result only if it is no worse in final minimum scaled Jacobian,
+/// irregular interior nodes and quads with an angle outside 30-150 degrees,
+/// and better in one of them. The stage reports are those of the mesh returned.
 std::vector<StageReport> improve_quality_best_of(WorkMesh& work, const MeshOptions& options);
 
 }  // namespace quadsplit::detail
