@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <thread>
 #include <utility>
 
 #include "cleanup/topological_cleanup.hpp"
@@ -60,15 +61,36 @@ bool better(const Outcome& a, const Outcome& b) {
   return a.min_sj > b.min_sj + kEps || a.irregular < b.irregular || a.below_half < b.below_half;
 }
 
+// One run of the stages from the split mesh with a variant clean-up.
+struct Run {
+  WorkMesh work;
+  std::vector<StageReport> stages;
+  Outcome outcome{};
+};
+
+void run_variant(Run& run, const CleanupRules& rules, const MeshOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  StageReport cleanup;
+  cleanup.name = "cleanup";
+  cleanup.min_sj_before = min_scaled_jacobian(run.work, 1);
+  const CleanupStats s = topological_cleanup(run.work, 3, cleanup.min_sj_before, rules);
+  cleanup.moves = s.collapses + s.swaps + s.removals;
+  cleanup.min_sj_after = min_scaled_jacobian(run.work, 1);
+  cleanup.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  MeshOptions rest = options;
+  rest.cleanup = false;
+  rest.threads = 1;
+  run.stages = improve_quality(run.work, rest);
+  run.stages.insert(run.stages.begin(), cleanup);
+  run.outcome = judge(run.work, 1);
+}
+
 }  // namespace
 
 std::vector<StageReport> improve_quality_best_of(WorkMesh& work, const MeshOptions& options) {
   const bool alternatives = options.cleanup && options.smooth_sweeps > 0 && !work.quads.empty() &&
                             work.quads.size() <= kBestOfMaxQuads;
   if (!alternatives) return improve_quality(work, options);
-  const WorkMesh split = work;
-  std::vector<StageReport> stages = improve_quality(work, options);
-  Outcome best = judge(work, options.threads);
 
   // The alternatives: quads piled onto an interior node above valence 5
   // (or 4) made expensive. (Without the boundary moves at all never won on
@@ -76,26 +98,26 @@ std::vector<StageReport> improve_quality_best_of(WorkMesh& work, const MeshOptio
   CleanupRules rules[2];
   rules[0].high_valence_above = 5;
   rules[1].high_valence_above = 4;
-  MeshOptions rest = options;
-  rest.cleanup = false;
-  for (const CleanupRules& r : rules) {
-    WorkMesh alt = split;
-    const auto start = std::chrono::steady_clock::now();
-    StageReport cleanup;
-    cleanup.name = "cleanup";
-    cleanup.min_sj_before = min_scaled_jacobian(alt, options.threads);
-    const CleanupStats s = topological_cleanup(alt, 3, cleanup.min_sj_before, r);
-    cleanup.moves = s.collapses + s.swaps + s.removals;
-    cleanup.min_sj_after = min_scaled_jacobian(alt, options.threads);
-    cleanup.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::vector<StageReport> alt_stages = improve_quality(alt, rest);
-    const Outcome o = judge(alt, options.threads);
-    if (!better(o, best)) continue;
-    best = o;
-    work = std::move(alt);
-    stages.clear();
-    stages.push_back(cleanup);
-    stages.insert(stages.end(), alt_stages.begin(), alt_stages.end());
+  std::vector<Run> runs(2);
+  for (Run& r : runs) r.work = work;
+  // The variants run beside the default stages when threads are allowed;
+  // each run is deterministic and the choice below is in a fixed order, so
+  // the result does not depend on the thread count.
+  const bool parallel = options.threads != 1 && std::thread::hardware_concurrency() > 1;
+  std::vector<std::thread> pool;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (parallel)
+      pool.emplace_back([&, i] { run_variant(runs[i], rules[i], options); });
+  }
+  std::vector<StageReport> stages = improve_quality(work, options);
+  Outcome best = judge(work, options.threads);
+  for (std::thread& t : pool) t.join();
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (!parallel) run_variant(runs[i], rules[i], options);
+    if (!better(runs[i].outcome, best)) continue;
+    best = runs[i].outcome;
+    work = std::move(runs[i].work);
+    stages = std::move(runs[i].stages);
   }
   return stages;
 }
