@@ -66,9 +66,10 @@ struct Run {
   WorkMesh work;
   std::vector<StageReport> stages;
   Outcome outcome{};
+  bool done = false;
 };
 
-void run_variant(Run& run, const CleanupRules& rules, const MeshOptions& options) {
+void run_variant_stages(Run& run, const CleanupRules& rules, const MeshOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   StageReport cleanup;
   cleanup.name = "cleanup";
@@ -83,6 +84,16 @@ void run_variant(Run& run, const CleanupRules& rules, const MeshOptions& options
   run.stages = improve_quality(run.work, rest);
   run.stages.insert(run.stages.begin(), cleanup);
   run.outcome = judge(run.work, 1);
+  run.done = true;
+}
+
+// An alternative that fails (out of memory) is skipped: the default result stands.
+void run_variant(Run& run, const CleanupRules& rules, const MeshOptions& options) noexcept {
+  try {
+    run_variant_stages(run, rules, options);
+  } catch (...) {
+    run.done = false;
+  }
 }
 
 }  // namespace
@@ -105,16 +116,28 @@ std::vector<StageReport> improve_quality_best_of(WorkMesh& work, const MeshOptio
   // the result does not depend on the thread count.
   const bool parallel = options.threads != 1 && std::thread::hardware_concurrency() > 1;
   std::vector<std::thread> pool;
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    if (parallel)
+  pool.reserve(runs.size());
+  std::vector<std::uint8_t> started(runs.size(), 0);
+  for (std::size_t i = 0; i < runs.size() && parallel; ++i) {
+    try {
       pool.emplace_back([&, i] { run_variant(runs[i], rules[i], options); });
+      started[i] = 1;
+    } catch (...) {  // no thread to be had: run it below instead
+    }
   }
-  std::vector<StageReport> stages = improve_quality(work, options);
-  Outcome best = judge(work, options.threads);
+  std::vector<StageReport> stages;
+  Outcome best{};
+  try {
+    stages = improve_quality(work, options);
+    best = judge(work, options.threads);
+  } catch (...) {
+    for (std::thread& t : pool) t.join();
+    throw;
+  }
   for (std::thread& t : pool) t.join();
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    if (!parallel) run_variant(runs[i], rules[i], options);
-    if (!better(runs[i].outcome, best)) continue;
+    if (!started[i]) run_variant(runs[i], rules[i], options);
+    if (!runs[i].done || !better(runs[i].outcome, best)) continue;
     best = runs[i].outcome;
     work = std::move(runs[i].work);
     stages = std::move(runs[i].stages);
