@@ -1,0 +1,148 @@
+#include "cleanup/best_of_stages.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <thread>
+#include <utility>
+
+#include "cleanup/topological_cleanup.hpp"
+#include "quadsplit/quality.hpp"
+#include "smooth/quality_stages.hpp"
+
+namespace quadsplit::detail {
+
+IrregularCount count_irregular(const WorkMesh& work) {
+  std::vector<std::int32_t> count(work.size(), 0);
+  std::vector<std::uint64_t> edges;
+  edges.reserve(4 * work.quads.size());
+  for (const Quad& q : work.quads)
+    for (int k = 0; k < 4; ++k) {
+      const auto a = static_cast<std::uint32_t>(q[k]), b = static_cast<std::uint32_t>(q[(k + 1) % 4]);
+      ++count[q[k]];
+      edges.push_back((std::uint64_t{std::min(a, b)} << 32) | std::max(a, b));
+    }
+  std::sort(edges.begin(), edges.end());
+  std::vector<std::uint8_t> on_boundary(work.size(), 0);
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    while (j < edges.size() && edges[j] == edges[i]) ++j;
+    if (j - i == 1) on_boundary[edges[i] >> 32] = on_boundary[edges[i] & 0xffffffffu] = 1;
+    i = j;
+  }
+  IrregularCount c;
+  for (std::size_t v = 0; v < work.size(); ++v)
+    if (count[v] > 0 && !on_boundary[v]) {
+      ++c.interior;
+      if (count[v] != 4) ++c.irregular;
+    }
+  return c;
+}
+
+namespace {
+
+struct Outcome {
+  double min_sj;
+  std::size_t irregular;
+  std::size_t below_half;  // quads with an angle outside 30-150 degrees (scaled Jacobian below 0.5)
+};
+
+Outcome judge(const WorkMesh& work, int threads) {
+  std::size_t bad = 0;
+  for (const Quad& q : work.quads)
+    bad += scaled_jacobian({work.pts[q[0]], work.pts[q[1]], work.pts[q[2]], work.pts[q[3]]}) < 0.5 ? 1 : 0;
+  return {min_scaled_jacobian(work, threads), count_irregular(work).irregular, bad};
+}
+
+// a is at least as good as b on all three counts and better on one.
+bool better(const Outcome& a, const Outcome& b) {
+  constexpr double kEps = 1e-9;
+  if (a.min_sj < b.min_sj - kEps || a.irregular > b.irregular || a.below_half > b.below_half) return false;
+  return a.min_sj > b.min_sj + kEps || a.irregular < b.irregular || a.below_half < b.below_half;
+}
+
+// One run of the stages from the split mesh with a variant clean-up.
+struct Run {
+  WorkMesh work;
+  std::vector<StageReport> stages;
+  Outcome outcome{};
+  bool done = false;
+};
+
+void run_variant_stages(Run& run, const CleanupRules& rules, const MeshOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  StageReport cleanup;
+  cleanup.name = "cleanup";
+  cleanup.min_sj_before = min_scaled_jacobian(run.work, 1);
+  const CleanupStats s = topological_cleanup(run.work, 3, cleanup.min_sj_before, rules);
+  cleanup.moves = s.collapses + s.swaps + s.removals;
+  cleanup.min_sj_after = min_scaled_jacobian(run.work, 1);
+  cleanup.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  MeshOptions rest = options;
+  rest.cleanup = false;
+  rest.threads = 1;
+  run.stages = improve_quality(run.work, rest);
+  run.stages.insert(run.stages.begin(), cleanup);
+  run.outcome = judge(run.work, 1);
+  run.done = true;
+}
+
+// An alternative that fails (out of memory) is skipped: the default result stands.
+void run_variant(Run& run, const CleanupRules& rules, const MeshOptions& options) noexcept {
+  try {
+    run_variant_stages(run, rules, options);
+  } catch (...) {
+    run.done = false;
+  }
+}
+
+}  // namespace
+
+std::vector<StageReport> improve_quality_best_of(WorkMesh& work, const MeshOptions& options) {
+  const bool alternatives = options.cleanup && options.smooth_sweeps > 0 && !work.quads.empty() &&
+                            work.quads.size() <= kBestOfMaxQuads;
+  if (!alternatives) return improve_quality(work, options);
+
+  // The alternatives: quads piled onto an interior node above valence 5
+  // (or 4) made expensive. (Without the boundary moves at all never won on
+  // the development cases: up to 50 % more irregular nodes.)
+  CleanupRules rules[2];
+  rules[0].high_valence_above = 5;
+  rules[1].high_valence_above = 4;
+  std::vector<Run> runs(2);
+  for (Run& r : runs) r.work = work;
+  // The variants run beside the default stages when threads are allowed;
+  // each run is deterministic and the choice below is in a fixed order, so
+  // the result does not depend on the thread count.
+  const bool parallel = options.threads != 1 && std::thread::hardware_concurrency() > 1;
+  std::vector<std::thread> pool;
+  pool.reserve(runs.size());
+  std::vector<std::uint8_t> started(runs.size(), 0);
+  for (std::size_t i = 0; i < runs.size() && parallel; ++i) {
+    try {
+      pool.emplace_back([&, i] { run_variant(runs[i], rules[i], options); });
+      started[i] = 1;
+    } catch (...) {  // no thread to be had: run it below instead
+    }
+  }
+  std::vector<StageReport> stages;
+  Outcome best{};
+  try {
+    stages = improve_quality(work, options);
+    best = judge(work, options.threads);
+  } catch (...) {
+    for (std::thread& t : pool) t.join();
+    throw;
+  }
+  for (std::thread& t : pool) t.join();
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (!started[i]) run_variant(runs[i], rules[i], options);
+    if (!runs[i].done || !better(runs[i].outcome, best)) continue;
+    best = runs[i].outcome;
+    work = std::move(runs[i].work);
+    stages = std::move(runs[i].stages);
+  }
+  return stages;
+}
+
+}  // namespace quadsplit::detail
