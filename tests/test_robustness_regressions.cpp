@@ -8,6 +8,7 @@
 
 #include "core/work_mesh.hpp"
 #include "quadsplit/quadsplit.hpp"
+#include "split/direct_quadrangulation.hpp"
 #include "split/triangle_fallback.hpp"
 #include "support/adversarial_domains.hpp"
 
@@ -41,6 +42,53 @@ TEST(Regression, HoleNearlyTouchingTwoSidesMeshes) {
   const quadsplit::QuadMesh mesh = quadsplit::mesh(domain);
   EXPECT_TRUE(quadsplit::check_mesh(mesh, domain).ok());
   EXPECT_GT(mesh.quads.size(), 100u);
+}
+
+// touching_holes seed 187: a 10-node channel loop (holes 1e-9..1e-3 of the
+// box apart) for which every triangulation has a needle that rounding cannot
+// split; the fallback now tries quads from the loop's own nodes.
+TEST(Regression, TouchingHolesChannelByDirectQuads) {
+  const quadsplit::Domain domain = quadsplit::read_poly(kData + "/regressions/touching_holes_187_direct_quads.poly");
+  const quadsplit::QuadMesh mesh = quadsplit::mesh(domain);
+  EXPECT_TRUE(quadsplit::check_mesh(mesh, domain).ok());
+  EXPECT_GT(mesh.quads.size(), 100u);
+}
+
+// touching_holes seed 148 (offset 1.2e13): no triangulation and no quads from
+// its own nodes fit a 10-node loop, but a bare diagonal cuts it into two that
+// the fallback can do.
+TEST(Regression, TouchingHolesLoopCutByBareDiagonal) {
+  const quadsplit::Domain domain = quadsplit::read_poly(kData + "/regressions/touching_holes_148_diagonal_cut.poly");
+  const quadsplit::QuadMesh mesh = quadsplit::mesh(domain);
+  EXPECT_TRUE(quadsplit::check_mesh(mesh, domain).ok());
+  EXPECT_GT(mesh.quads.size(), 100u);
+}
+
+// Quads straight from the loop's nodes: a 3 x 1 strip of 8 nodes gives its 3
+// squares; a triangle with a node in the middle of one side has only a quad
+// with a straight corner, which is refused (nothing appended).
+TEST(Regression, DirectQuadsUseOnlyStrictlyConvexQuads) {
+  using quadsplit::detail::quadrangulate_directly;
+  quadsplit::detail::WorkMesh strip;
+  quadsplit::detail::Walk strip_walk;
+  const quadsplit::Point line[] = {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {3, 1}, {2, 1}, {1, 1}, {0, 1}};
+  for (const quadsplit::Point& p : line) strip_walk.push_back(strip.add_node(p, 1.0, true, 2));
+  ASSERT_TRUE(quadrangulate_directly(strip_walk, strip));
+  ASSERT_EQ(strip.quads.size(), 3u);
+  for (const auto& q : strip.quads) {
+    double area = 0;
+    for (int k = 0; k < 4; ++k) {
+      const quadsplit::Point &u = strip.pts[q[k]], &v = strip.pts[q[(k + 1) % 4]];
+      area += u.x * v.y - v.x * u.y;
+    }
+    EXPECT_DOUBLE_EQ(area, 2.0);  // twice the unit square's area
+  }
+  quadsplit::detail::WorkMesh tri;
+  quadsplit::detail::Walk tri_walk;
+  const quadsplit::Point corners[] = {{0, 0}, {1, 0}, {2, 0}, {1, 1}};
+  for (const quadsplit::Point& p : corners) tri_walk.push_back(tri.add_node(p, 1.0, true, 2));
+  EXPECT_FALSE(quadrangulate_directly(tri_walk, tri));
+  EXPECT_TRUE(tri.quads.empty());
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include "geometry/convex_quad.hpp"
 #include "geometry/predicates.hpp"
 #include "geometry/wedge.hpp"
+#include "split/direct_quadrangulation.hpp"
 
 namespace quadsplit::detail {
 namespace {
@@ -313,17 +314,7 @@ class FattestTriangulation {
     return cross3(p, q, r) / (longest * longest);
   }
 
-  bool valid_diagonal(int i, int j) const {
-    if (walk_[i] == walk_[j]) return false;
-    if (!in_wedge(at(i - 1), at(i), at(i + 1), at(j)) || !in_wedge(at(j - 1), at(j), at(j + 1), at(i))) return false;
-    for (int e = 0; e < n_; ++e) {
-      const int f = (e + 1) % n_;
-      const NodeId a = walk_[e], b = walk_[f];
-      if (a == walk_[i] || a == walk_[j] || b == walk_[i] || b == walk_[j]) continue;
-      if (segments_intersect(at(i), at(j), work_.pts[a], work_.pts[b])) return false;
-    }
-    return true;
-  }
+  bool valid_diagonal(int i, int j) const { return walk_diagonal_valid(walk_, work_, i, j); }
 
   // Emits the triangles of chain i..j; returns the id of diagonal i-j (-1 for a loop edge).
   int emit(int i, int j, bool root, std::vector<Triangle>& tris, int& diagonals) const {
@@ -354,7 +345,13 @@ void roll_back(WorkMesh& work, std::size_t nodes, std::size_t quads) {
 
 }  // namespace
 
-bool quadrangulate_by_triangles(const Walk& walk, WorkMesh& work) {
+namespace {
+
+// Sub-loops the diagonal cuts may try per loop, so that a loop nothing fits
+// in fails in milliseconds.
+constexpr int kCutAttempts = 600;
+
+bool quadrangulate_walk(const Walk& walk, WorkMesh& work, int cuts_left, int& attempts) {
   if (walk.size() < 4 || walk.size() % 2 != 0) return false;
   const std::size_t nodes = work.size(), quads = work.quads.size();
   std::vector<Triangle> tris;
@@ -379,7 +376,34 @@ bool quadrangulate_by_triangles(const Walk& walk, WorkMesh& work) {
         return true;
       roll_back(work, nodes, quads);
     }
+  // Then quads from the loop's own nodes (no new node to round badly).
+  if (quadrangulate_directly(walk, work)) return true;
+  // Then a bare diagonal (no new node on it) into two loops that can be done.
+  if (cuts_left > 0 && walk.size() <= 64) {
+    const int n = static_cast<int>(walk.size());
+    Walk left, right;
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 3; j < n; j += 2) {
+        if (i == 0 && j == n - 1) continue;
+        if (!walk_diagonal_valid(walk, work, i, j)) continue;
+        left.assign(walk.begin() + i, walk.begin() + j + 1);
+        right.assign(walk.begin() + j, walk.end());
+        right.insert(right.end(), walk.begin(), walk.begin() + i + 1);
+        if (--attempts < 0) return false;
+        if (quadrangulate_walk(left, work, cuts_left - 1, attempts) &&
+            quadrangulate_walk(right, work, cuts_left - 1, attempts))
+          return true;
+        roll_back(work, nodes, quads);
+      }
+  }
   return false;
+}
+
+}  // namespace
+
+bool quadrangulate_by_triangles(const Walk& walk, WorkMesh& work) {
+  int attempts = kCutAttempts;
+  return quadrangulate_walk(walk, work, 2, attempts);
 }
 
 }  // namespace quadsplit::detail
