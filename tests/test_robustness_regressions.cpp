@@ -64,6 +64,17 @@ TEST(Regression, TouchingHolesLoopCutByBareDiagonal) {
   EXPECT_GT(mesh.quads.size(), 100u);
 }
 
+// touching_holes seed 199: a 14-node loop between holes nearly touching;
+// neither triangles, nor quads from its own nodes, nor diagonal cuts into
+// such pieces fit, until the pieces of a cut could also be 6-node loops
+// done by a 6-node pattern without the sliver clearance.
+TEST(Regression, TouchingHolesSlitMouthBySixNodePattern) {
+  const quadsplit::Domain domain = quadsplit::read_poly(kData + "/regressions/touching_holes_199_six_node_half.poly");
+  const quadsplit::QuadMesh mesh = quadsplit::mesh(domain);
+  EXPECT_TRUE(quadsplit::check_mesh(mesh, domain).ok());
+  EXPECT_GT(mesh.quads.size(), 100u);
+}
+
 // Quads straight from the loop's nodes: a 3 x 1 strip of 8 nodes gives its 3
 // squares; a triangle with a node in the middle of one side has only a quad
 // with a straight corner, which is refused (nothing appended).

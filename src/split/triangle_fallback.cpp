@@ -7,6 +7,7 @@
 #include "geometry/predicates.hpp"
 #include "geometry/wedge.hpp"
 #include "split/direct_quadrangulation.hpp"
+#include "split/six_node.hpp"
 
 namespace quadsplit::detail {
 namespace {
@@ -347,6 +348,22 @@ void roll_back(WorkMesh& work, std::size_t nodes, std::size_t quads) {
 
 namespace {
 
+// The best 6-node pattern (six_node.hpp) with no clearance required.
+bool six_node_patch(const Walk& walk, WorkMesh& work) {
+  std::array<Point, 6> p;
+  for (int i = 0; i < 6; ++i) p[i] = work.pts[walk[i]];
+  const std::optional<SixNodePatch> patch = resolve_six_node_loop(p, 0.0);
+  if (!patch) return false;
+  std::array<NodeId, 12> local{};
+  for (int i = 0; i < 6; ++i) local[i] = walk[i];
+  double h = 0;
+  for (NodeId v : walk) h += work.spacing[v] / 6;
+  int k = 6;
+  for (const Point& q : patch->new_points) local[k++] = add_free(work, q, h);
+  for (const auto& q : patch->quads) work.quads.push_back({local[q[0]], local[q[1]], local[q[2]], local[q[3]]});
+  return true;
+}
+
 // Sub-loops the diagonal cuts may try per loop, so that a loop nothing fits
 // in fails in milliseconds.
 constexpr int kCutAttempts = 600;
@@ -376,7 +393,9 @@ bool quadrangulate_walk(const Walk& walk, WorkMesh& work, int cuts_left, int& at
         return true;
       roll_back(work, nodes, quads);
     }
-  // Then quads from the loop's own nodes (no new node to round badly).
+  // Then the 6-node patterns without the sliver clearance (the split stage
+  // tried them with it), and quads from the loop's own nodes.
+  if (walk.size() == 6 && six_node_patch(walk, work)) return true;
   if (quadrangulate_directly(walk, work)) return true;
   // Then a bare diagonal (no new node on it) into two loops that can be done.
   if (cuts_left > 0 && walk.size() <= 64) {
@@ -403,7 +422,8 @@ bool quadrangulate_walk(const Walk& walk, WorkMesh& work, int cuts_left, int& at
 
 bool quadrangulate_by_triangles(const Walk& walk, WorkMesh& work) {
   int attempts = kCutAttempts;
-  return quadrangulate_walk(walk, work, 2, attempts);
+  const bool ok = quadrangulate_walk(walk, work, 2, attempts);
+  return ok;
 }
 
 }  // namespace quadsplit::detail
