@@ -75,6 +75,15 @@ TEST(Regression, TouchingHolesSlitMouthBySixNodePattern) {
   EXPECT_GT(mesh.quads.size(), 100u);
 }
 
+// touching_holes seed 353: a 24-node channel loop that needs cuts of cuts of
+// cuts (two levels were not enough) before its pieces can be done.
+TEST(Regression, TouchingHolesChannelByThreeLevelsOfCuts) {
+  const quadsplit::Domain domain = quadsplit::read_poly(kData + "/regressions/touching_holes_353_three_cuts.poly");
+  const quadsplit::QuadMesh mesh = quadsplit::mesh(domain);
+  EXPECT_TRUE(quadsplit::check_mesh(mesh, domain).ok());
+  EXPECT_GT(mesh.quads.size(), 100u);
+}
+
 // Quads straight from the loop's nodes: a 3 x 1 strip of 8 nodes gives its 3
 // squares; a triangle with a node in the middle of one side has only a quad
 // with a straight corner, which is refused (nothing appended).

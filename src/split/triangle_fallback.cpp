@@ -364,9 +364,11 @@ bool six_node_patch(const Walk& walk, WorkMesh& work) {
   return true;
 }
 
-// Sub-loops the diagonal cuts may try per loop, so that a loop nothing fits
-// in fails in milliseconds.
-constexpr int kCutAttempts = 600;
+// Sub-loops the diagonal cuts may try per loop, and the largest loop they
+// cut, so that a loop nothing fits in fails in well under a second.
+constexpr int kCutAttempts = 1500;
+constexpr std::size_t kMaxCutLoop = 40;
+constexpr int kCutLevels = 3;  // cuts of cuts of cuts
 
 bool quadrangulate_walk(const Walk& walk, WorkMesh& work, int cuts_left, int& attempts) {
   if (walk.size() < 4 || walk.size() % 2 != 0) return false;
@@ -398,7 +400,7 @@ bool quadrangulate_walk(const Walk& walk, WorkMesh& work, int cuts_left, int& at
   if (walk.size() == 6 && six_node_patch(walk, work)) return true;
   if (quadrangulate_directly(walk, work)) return true;
   // Then a bare diagonal (no new node on it) into two loops that can be done.
-  if (cuts_left > 0 && walk.size() <= 64) {
+  if (cuts_left > 0 && walk.size() <= kMaxCutLoop) {
     const int n = static_cast<int>(walk.size());
     Walk left, right;
     for (int i = 0; i < n; ++i)
@@ -422,8 +424,7 @@ bool quadrangulate_walk(const Walk& walk, WorkMesh& work, int cuts_left, int& at
 
 bool quadrangulate_by_triangles(const Walk& walk, WorkMesh& work) {
   int attempts = kCutAttempts;
-  const bool ok = quadrangulate_walk(walk, work, 2, attempts);
-  return ok;
+  return quadrangulate_walk(walk, work, kCutLevels, attempts);
 }
 
 }  // namespace quadsplit::detail

@@ -11,7 +11,15 @@ namespace quadsplit::detail {
 /// triangles' dual tree gives each diagonal one edge or two (a midpoint) so
 /// that every triangle has an even number of edges: 6 (three quads around
 /// the centroid) or 4 (a corner-preserving collar: four quads around an
-/// inner quad). Appends nodes and quads to `work`; false if it failed.
+/// inner quad). Where no triangulation works (thin channels between nearly
+/// touching holes: every triangulation has a needle rounding cannot split),
+/// it tries the 6-node patterns without the sliver clearance, quads from the
+/// walk's own nodes (direct_quadrangulation.hpp), then cuts the walk by a
+/// bare diagonal (no new node) into two walks done the same way (up to three
+/// levels of cuts, a bounded number of tries; loops of up to 40 nodes).
+/// These run only where everything before them failed, so meshes that the
+/// first passes can do never change. Appends nodes and quads to `work`;
+/// false (nothing appended) if it failed.
 bool quadrangulate_by_triangles(const Walk& walk, WorkMesh& work);
 
 }  // namespace quadsplit::detail
