@@ -1,13 +1,16 @@
 // CPU time of each quality stage (clean-up, smoothing, optimisation) on a
 // .poly domain, split once without them:
-//   build/bench/quadsplit_quality_timing INPUT.poly [repeats]
-// Prints per stage the best CPU seconds over the repeats, its moves and the
-// minimum scaled Jacobian before and after. CPU time, not wall time, so the
-// figures hold on a loaded machine.
+//   build/bench/quadsplit_quality_timing INPUT.poly [repeats] [threads] [stage name part]
+// Prints per stage the best CPU seconds and the best wall seconds over the
+// repeats, its moves and the minimum scaled Jacobian before and after. With
+// threads > 1 (0 = every core) the wall time is what shrinks; CPU time
+// holds on a loaded machine.
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <chrono>
 #include <ctime>
 #include <string>
 #include <vector>
@@ -18,6 +21,7 @@
 #include "smooth/node_rings.hpp"
 #include "smooth/quality_optimization.hpp"
 #include "smooth/quality_stages.hpp"
+#include "smooth/ring_quality.hpp"
 #include "smooth/smoothing_sweeps.hpp"
 
 namespace {
@@ -45,19 +49,24 @@ quadsplit::detail::WorkMesh to_work(const quadsplit::QuadMesh& m) {
   return w;
 }
 
+const char* g_only = nullptr;  // run only the stages whose name contains this
+
 template <class F>
 void stage(const char* name, const quadsplit::detail::WorkMesh& input, int repeats, F&& run) {
-  double best = INFINITY;
+  if (g_only && !std::strstr(name, g_only)) return;
+  double best = INFINITY, best_wall = INFINITY;
   std::size_t moves = 0;
   double after = 0.0;
   for (int r = 0; r < repeats; ++r) {
     quadsplit::detail::WorkMesh w = input;
     const double t0 = cpu_seconds();
+    const auto w0 = std::chrono::steady_clock::now();
     moves = run(w);
+    best_wall = std::min(best_wall, std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count());
     best = std::min(best, cpu_seconds() - t0);
     after = quadsplit::detail::min_scaled_jacobian(w);
   }
-  std::printf("%-60s %9.4f s cpu %10zu moves  min SJ %.4f -> %.4f\n", name, best, moves,
+  std::printf("%-60s %9.4f s cpu %9.4f s wall %10zu moves  min SJ %.4f -> %.4f\n", name, best, best_wall, moves,
               quadsplit::detail::min_scaled_jacobian(input), after);
 }
 
@@ -65,49 +74,63 @@ void stage(const char* name, const quadsplit::detail::WorkMesh& input, int repea
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: %s INPUT.poly [repeats]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s INPUT.poly [repeats] [threads] [stage name part]\n", argv[0]);
     return 2;
   }
   const int repeats = argc > 2 ? std::max(1, std::atoi(argv[2])) : 3;
+  const int threads = argc > 3 ? std::max(0, std::atoi(argv[3])) : 1;
+  if (argc > 4) g_only = argv[4];
   quadsplit::MeshOptions split_only;
   split_only.smooth_sweeps = 0;
   split_only.cleanup = false;
   const quadsplit::QuadMesh split = quadsplit::mesh(quadsplit::read_poly(argv[1]), split_only);
   const quadsplit::detail::WorkMesh work = to_work(split);
-  std::printf("%s: %zu quads, %zu nodes\n", argv[1], split.quads.size(), split.nodes.size());
+  std::printf("%s: %zu quads, %zu nodes, %d threads\n", argv[1], split.quads.size(), split.nodes.size(), threads);
+  {
+    const quadsplit::detail::NodeRings r(work, threads);
+    std::printf("sweep order: %zu blocks of %d nodes, %zu inner nodes, %zu seam nodes in %d colours\n", r.blocks(),
+                quadsplit::detail::NodeRings::kBlockNodes, r.inner_nodes.size(), r.colour_nodes.size(), r.colours());
+  }
   using namespace quadsplit::detail;
   stage("min SJ pass (reference)", work, repeats,
-        [](WorkMesh& w) { return static_cast<std::size_t>(min_scaled_jacobian(w) > 0.5); });
-  stage("cleanup", work, repeats, [](WorkMesh& w) {
-    const CleanupStats s = topological_cleanup(w);
+        [threads](WorkMesh& w) { return static_cast<std::size_t>(min_scaled_jacobian(w, threads) > 0.5); });
+  stage("quad_qualities", work, repeats,
+        [threads](WorkMesh& w) { return static_cast<std::size_t>(quad_qualities(w, threads).size()); });
+  stage("cleanup", work, repeats, [threads](WorkMesh& w) {
+    const CleanupStats s = topological_cleanup(w, 3, -2.0, threads);
     return s.collapses + s.swaps;
   });
-  stage("rings", work, repeats, [](WorkMesh& w) { return static_cast<std::size_t>(NodeRings(w).max_ring); });
+  stage("rings (with colouring)", work, repeats,
+        [threads](WorkMesh& w) { return static_cast<std::size_t>(NodeRings(w, threads).colours()); });
   for (SweepKind kind : {SweepKind::laplace, SweepKind::angle}) {
     stage(kind == SweepKind::laplace ? "rings+smooth:laplace" : "rings+smooth:angle", work, repeats,
-          [kind](WorkMesh& w) {
-            const NodeRings rings(w);
+          [kind, threads](WorkMesh& w) {
+            const NodeRings rings(w, threads);
             SweepOptions o;
             o.kind = kind;
+            o.threads = threads;
             o.sweeps = quadsplit::MeshOptions{}.smooth_sweeps;
             o.tolerance = kSmoothTolerance;
             return smoothing_sweeps(w, rings, o).moves;
           });
   }
-  stage("rings+optimize", work, repeats, [](WorkMesh& w) {
-    const NodeRings rings(w);
-    return optimize_worst_quality(w, rings, kOptimizeSweeps, kOptimizeTarget).moves;
+  stage("rings+optimize", work, repeats, [threads](WorkMesh& w) {
+    const NodeRings rings(w, threads);
+    return optimize_worst_quality(w, rings, kOptimizeSweeps, kOptimizeTarget, nullptr, threads).moves;
   });
-  stage("default smoothing (smooth:laplace + optimize, no cleanup)", work, repeats, [](WorkMesh& w) {
+  stage("default smoothing (smooth:laplace + optimize, no cleanup)", work, repeats, [threads](WorkMesh& w) {
     quadsplit::MeshOptions o;
     o.cleanup = false;
+    o.threads = threads;
     std::size_t moves = 0;
     for (const auto& s : improve_quality(w, o)) moves += s.moves;
     return moves;
   });
-  stage("all default stages", work, repeats, [](WorkMesh& w) {
+  stage("all default stages", work, repeats, [threads](WorkMesh& w) {
+    quadsplit::MeshOptions o;
+    o.threads = threads;
     std::size_t moves = 0;
-    for (const auto& s : improve_quality(w, quadsplit::MeshOptions{})) moves += s.moves;
+    for (const auto& s : improve_quality(w, o)) moves += s.moves;
     return moves;
   });
   return 0;

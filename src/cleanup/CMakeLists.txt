@@ -1,1 +1,1 @@
-target_sources(quadsplit PRIVATE quad_topology.cpp topological_cleanup.cpp)
+target_sources(quadsplit PRIVATE irregular_count.cpp quad_topology.cpp topological_cleanup.cpp)

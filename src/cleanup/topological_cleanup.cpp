@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "cleanup/irregular_count.hpp"
 #include "cleanup/quad_topology.hpp"
 #include "smooth/ring_quality.hpp"
 
@@ -457,18 +458,11 @@ class Cleanup {
 
 }  // namespace
 
-CleanupStats topological_cleanup(WorkMesh& work, int passes, double mesh_min) {
+CleanupStats topological_cleanup(WorkMesh& work, int passes, double mesh_min, int threads) {
   if (work.quads.empty() || passes <= 0) return {};
   // Every move needs an irregular free node; without one (a structured
   // mesh) one counting pass is all it costs.
-  {
-    std::vector<std::int32_t> count(work.size(), 0);
-    for (const Quad& q : work.quads)
-      for (NodeId v : q) ++count[v];
-    bool any = false;
-    for (std::size_t v = 0; v < work.size() && !any; ++v) any = !work.fixed[v] && count[v] != 0 && count[v] != 4;
-    if (!any) return {};
-  }
+  if (!any_irregular_free_node(work, threads)) return {};
   Cleanup c(work, mesh_min);
   return c.run(passes);
 }

@@ -33,6 +33,8 @@ struct CleanupStats {
 /// fill 360 degrees. Dead quads are removed at the end; merged nodes stay
 /// in work.pts unused. O(quads) per pass.
 /// `mesh_min` is the mesh's minimum scaled Jacobian if known (computed when below -1).
-CleanupStats topological_cleanup(WorkMesh& work, int passes = 3, double mesh_min = -2.0);
+/// `threads` (0 = every core) runs the setup passes of large meshes in
+/// ranges; the moves are sequential, so the result is the same for every count.
+CleanupStats topological_cleanup(WorkMesh& work, int passes = 3, double mesh_min = -2.0, int threads = 1);
 
 }  // namespace quadsplit::detail

@@ -1,6 +1,7 @@
 #pragma once
 // The quads around each node in counter-clockwise order, in compressed rows:
 // what every smoother and the quality cache need, built once per stage.
+// Also the order of the parallel sweeps (blocks of inner nodes, coloured seams).
 
 #include <cstdint>
 #include <vector>
@@ -28,12 +29,32 @@ struct NodeRings {
   HugePageArray<RingSlot> slots;    ///< one per quad corner, grouped by node (16 bytes each, one cache line per ring of 4)
   std::vector<std::uint8_t> movable;
   std::int32_t max_ring = 0;        ///< most quads around one node
+  /// The schedule of the parallel sweeps. Node ids are cut into blocks of
+  /// kBlockNodes; a movable node is *inner* if no other movable node of
+  /// its quads lies in another block, else a *seam* node. Inner nodes of
+  /// different blocks share no quad, so the blocks' inner nodes can move at
+  /// the same time, each block in node order (Gauss-Seidel as before).
+  /// Then the seam nodes move colour by colour: no two seam nodes of one
+  /// colour share a quad (greedy in node order, each takes the smallest
+  /// colour its lower-numbered seam neighbours left free). All of it
+  /// depends on the mesh only, never on the thread count; a mesh of one
+  /// block has no seam nodes and is swept in plain node order.
+  static constexpr std::int32_t kBlockNodes = 32768;
+  std::vector<std::int32_t> inner_start;   ///< size blocks + 1, into inner_nodes
+  std::vector<NodeId> inner_nodes;         ///< the inner nodes, ascending (so grouped by block)
+  std::vector<std::int32_t> colour;        ///< per node: the seam node's colour, else -1
+  std::vector<std::int32_t> colour_start;  ///< size colours() + 1, into colour_nodes
+  std::vector<NodeId> colour_nodes;        ///< the seam nodes of each colour, ascending
 
   /// O(corners) plus O(k^2) per node of k quads; allocates only here.
-  explicit NodeRings(const WorkMesh& work);
+  /// threads > 1 (0: every core) builds large rings in that many ranges;
+  /// the result is the same for every thread count.
+  explicit NodeRings(const WorkMesh& work, int threads = 1);
 
   std::int32_t begin(NodeId v) const { return start[v]; }
   std::int32_t end(NodeId v) const { return start[v + 1]; }
+  int colours() const { return static_cast<int>(colour_start.size()) - 1; }
+  std::size_t blocks() const { return inner_start.size() - 1; }
 };
 
 }  // namespace quadsplit::detail

@@ -1,13 +1,18 @@
 #include "smooth/quality_optimization.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <vector>
 
+#include "smooth/parallel_ranges.hpp"
 #include "smooth/ring_quality.hpp"
 
 namespace quadsplit::detail {
 namespace {
+
+constexpr std::size_t kQuadsPerThread = 50000;  // below these a thread costs more than it saves
+constexpr std::size_t kNodesPerThread = 2000;
 
 double shortest_edge(const WorkMesh& work, const NodeRings& rings, NodeId v) {
   double m = INFINITY;
@@ -27,70 +32,128 @@ constexpr double kDirs[8][2] = {{1, 0},  {0.7071067811865476, 0.7071067811865476
 }  // namespace
 
 OptimizeStats optimize_worst_quality(WorkMesh& work, const NodeRings& rings, int sweeps, double target,
-                                     std::vector<double>* cache) {
+                                     std::vector<double>* cache, int threads) {
   OptimizeStats stats;
   if (sweeps <= 0 || work.quads.empty()) return stats;
   std::vector<double> own;
   std::vector<double>& sj = cache ? *cache : own;
-  if (sj.size() != work.quads.size()) sj = quad_qualities(work);
-  std::vector<double> trial(static_cast<std::size_t>(rings.max_ring)), best_trial(trial.size());
-  std::vector<std::uint8_t> mark(work.size(), 0);
-  std::vector<NodeId> candidates;
+  if (sj.size() != work.quads.size()) sj = quad_qualities(work, threads);
+  const std::size_t nq = work.quads.size();
+  const std::size_t max_chunks = chunk_count(std::size_t{1} << 40, threads, 1);
+  struct Scratch {
+    std::vector<double> trial, best_trial;
+    std::vector<NodeId> found;  // candidates found in this range of quads
+    std::size_t moves = 0;
+  };
+  std::vector<Scratch> scratch(max_chunks);
+  for (Scratch& sc : scratch) {
+    sc.trial.resize(static_cast<std::size_t>(rings.max_ring));
+    sc.best_trial.resize(sc.trial.size());
+  }
+  std::vector<int> mark(work.size(), -1);  // sweep that made the node a candidate
+  std::vector<NodeId> candidates, by_colour;
+  std::vector<std::int32_t> colour_at(static_cast<std::size_t>(rings.colours()) + 1);
   // Sweep in which a node's ring last changed: a node whose ring did not
   // change since its last search would find the same (no) move again.
   std::vector<int> changed(work.size(), 0);
-  for (int s = 0; s < sweeps; ++s) {
-    candidates.clear();
-    for (std::size_t k = 0; k < work.quads.size(); ++k) {
-      if (!(sj[k] < target)) continue;
-      for (NodeId v : work.quads[k])
-        if (rings.movable[v] && !mark[v] && changed[v] >= s) {
-          mark[v] = 1;
-          candidates.push_back(v);
-        }
-    }
-    std::sort(candidates.begin(), candidates.end());  // node order: the result does not depend on quad order
-    std::size_t moved = 0;
-    for (NodeId v : candidates) {
-      mark[v] = 0;
-      const double cached = cached_ring_quality(rings, sj, v);
-      if (cached < 0.0 || cached >= target) continue;
-      const Point start = work.pts[v];
-      double best = ring_moving_quality(work, rings, v, start, best_trial.data());
-      if (best < 0.0) continue;
-      Point best_pos = start;
-      const double h = shortest_edge(work, rings, v);
-      for (double step = 0.25 * h; step > 0.01 * h; step *= 0.5) {
-        bool improved = true;
-        for (int walk = 0; improved && walk < 4; ++walk) {
-          improved = false;
-          const Point centre = best_pos;
-          for (const auto& d : kDirs) {
-            const Point p{centre.x + step * d[0], centre.y + step * d[1]};
-            const double q = ring_moving_quality(work, rings, v, p, trial.data());
-            if (q > best + 1e-9) {
-              best = q;
-              best_pos = p;
-              best_trial.swap(trial);
-              improved = true;
-            }
+  // Pattern search at v; moves it if that raises its ring's worst moving corner.
+  auto search = [&](NodeId v, int s, Scratch& sc) {
+    const double cached = cached_ring_quality(rings, sj, v);
+    if (cached < 0.0 || cached >= target) return;
+    const Point start = work.pts[v];
+    double best = ring_moving_quality(work, rings, v, start, sc.best_trial.data());
+    if (best < 0.0) return;
+    Point best_pos = start;
+    const double h = shortest_edge(work, rings, v);
+    for (double step = 0.25 * h; step > 0.01 * h; step *= 0.5) {
+      bool improved = true;
+      for (int walk = 0; improved && walk < 4; ++walk) {
+        improved = false;
+        const Point centre = best_pos;
+        for (const auto& d : kDirs) {
+          const Point p{centre.x + step * d[0], centre.y + step * d[1]};
+          const double q = ring_moving_quality(work, rings, v, p, sc.trial.data());
+          if (q > best + 1e-9) {
+            best = q;
+            best_pos = p;
+            sc.best_trial.swap(sc.trial);
+            improved = true;
           }
         }
       }
-      if (!(best_pos == start)) {
-        work.pts[v] = best_pos;
-        for (std::int32_t k = rings.begin(v); k < rings.end(v); ++k) {
-          sj[rings.slots[k].quad] = best_trial[k - rings.begin(v)];
-          changed[rings.slots[k].nbr] = changed[rings.slots[k].opp] = s + 1;
-        }
-        changed[v] = s + 1;
-        ++moved;
-      }
     }
-    stats.moves += moved;
+    if (best_pos == start) return;
+    work.pts[v] = best_pos;
+    // Nodes of one colour may share a neighbour: they store the same value.
+    auto touch = [&](NodeId x) { std::atomic_ref<int>(changed[x]).store(s + 1, std::memory_order_relaxed); };
+    for (std::int32_t k = rings.begin(v); k < rings.end(v); ++k) {
+      sj[rings.slots[k].quad] = sc.best_trial[k - rings.begin(v)];
+      touch(rings.slots[k].nbr);
+      touch(rings.slots[k].opp);
+    }
+    touch(v);
+    ++sc.moves;
+  };
+  for (int s = 0; s < sweeps; ++s) {
+    // The movable nodes of the quads below target whose ring changed since
+    // their last search; a node is listed by the first range that sees it.
+    parallel_ranges(nq, threads, kQuadsPerThread, [&](std::size_t b, std::size_t e, std::size_t chunk) {
+      std::vector<NodeId>& found = scratch[chunk].found;
+      found.clear();
+      for (std::size_t k = b; k < e; ++k) {
+        if (!(sj[k] < target)) continue;
+        for (NodeId v : work.quads[k]) {
+          if (!rings.movable[v] || changed[v] < s) continue;
+          std::atomic_ref<int> m(mark[v]);
+          if (m.load(std::memory_order_relaxed) != s && m.exchange(s, std::memory_order_relaxed) != s) found.push_back(v);
+        }
+      }
+    });
+    candidates.clear();
+    for (const Scratch& sc : scratch) candidates.insert(candidates.end(), sc.found.begin(), sc.found.end());
+    if (candidates.empty()) {
+      ++stats.sweeps;
+      break;
+    }
+    // Inner candidates block by block (blocks in parallel, each in node
+    // order), then seam candidates colour by colour: the result depends on
+    // neither quad order nor threads.
+    std::sort(candidates.begin(), candidates.end());
+    std::fill(colour_at.begin(), colour_at.end(), 0);
+    for (NodeId v : candidates)
+      if (rings.colour[v] >= 0) ++colour_at[rings.colour[v] + 1];
+    for (std::size_t c = 0; c + 1 < colour_at.size(); ++c) colour_at[c + 1] += colour_at[c];
+    by_colour.resize(static_cast<std::size_t>(colour_at.back()));
+    {
+      std::vector<std::int32_t> at(colour_at.begin(), colour_at.end() - 1);
+      for (NodeId v : candidates)
+        if (rings.colour[v] >= 0) by_colour[at[rings.colour[v]]++] = v;
+    }
+    std::size_t inner = 0;  // the inner candidates, ascending, to the front
+    for (std::size_t i = 0; i < candidates.size(); ++i)
+      if (rings.colour[candidates[i]] < 0) candidates[inner++] = candidates[i];
+    std::size_t moved_before = 0;
+    for (const Scratch& sc : scratch) moved_before += sc.moves;
+    const auto inner_end = candidates.begin() + static_cast<std::ptrdiff_t>(inner);
+    for_each_item(rings.blocks(), chunk_count(rings.blocks(), threads, 1), [&](std::size_t block, std::size_t worker) {
+      const auto lo = static_cast<NodeId>(block) * NodeRings::kBlockNodes;
+      const auto first = std::lower_bound(candidates.begin(), inner_end, lo);
+      const auto last = std::lower_bound(first, inner_end, lo + NodeRings::kBlockNodes);
+      for (auto it = first; it != last; ++it) search(*it, s, scratch[worker]);
+    });
+    for (int c = 0; c < rings.colours(); ++c) {
+      const NodeId* nodes = by_colour.data() + colour_at[c];
+      const auto n = static_cast<std::size_t>(colour_at[c + 1] - colour_at[c]);
+      parallel_ranges(n, threads, kNodesPerThread, [&](std::size_t b, std::size_t e, std::size_t chunk) {
+        for (std::size_t i = b; i < e; ++i) search(nodes[i], s, scratch[chunk]);
+      });
+    }
+    std::size_t moved_after = 0;
+    for (const Scratch& sc : scratch) moved_after += sc.moves;
     ++stats.sweeps;
-    if (moved == 0) break;
+    if (moved_after == moved_before) break;
   }
+  for (const Scratch& sc : scratch) stats.moves += sc.moves;
   return stats;
 }
 

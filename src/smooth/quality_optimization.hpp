@@ -22,9 +22,11 @@ struct OptimizeStats {
 /// minimum never decreases. At most `sweeps` sweeps, each over the nodes of
 /// the quads below target; stops when a sweep moves nothing. O(nodes) to
 /// find the candidates, then O(candidates).
-/// `cache` as for smoothing_sweeps.
+/// `cache` as for smoothing_sweeps. The candidates of a sweep are searched
+/// colour by colour (rings.colour), those of one colour in parallel with
+/// `threads` (0 = every core): the result is the same for every count.
 OptimizeStats optimize_worst_quality(WorkMesh& work, const NodeRings& rings, int sweeps, double target,
-                                     std::vector<double>* cache = nullptr);
+                                     std::vector<double>* cache = nullptr, int threads = 1);
 
 /// The same with rings built here.
 OptimizeStats optimize_worst_quality(WorkMesh& work, int sweeps, double target = 0.6);

@@ -77,7 +77,7 @@ std::vector<StageReport> improve_quality(WorkMesh& work, const MeshOptions& opti
   double current = min_scaled_jacobian(work, options.threads);
   if (options.cleanup) {
     StageTimer t(work, stages, "cleanup", current, options.threads);
-    const CleanupStats s = topological_cleanup(work, 3, current);
+    const CleanupStats s = topological_cleanup(work, 3, current, options.threads);
     current = t.finish(s.collapses + s.swaps + s.removals);
   }
   if (options.smooth_sweeps <= 0) return stages;
@@ -87,22 +87,23 @@ std::vector<StageReport> improve_quality(WorkMesh& work, const MeshOptions& opti
   if (options.smoother != Smoother::optimize) {
     const bool angle = options.smoother == Smoother::angle;
     StageTimer t(work, stages, angle ? "smooth:angle" : "smooth:laplace", current, options.threads);
-    rings.emplace(work);
+    rings.emplace(work, options.threads);
     SweepOptions o;
     o.kind = angle ? SweepKind::angle : SweepKind::laplace;
     o.sweeps = options.smooth_sweeps;
     o.relaxation = options.relaxation;
     o.tolerance = kSmoothTolerance;
     o.quality_guard = true;
+    o.threads = options.threads;
     const SmoothStats s = smoothing_sweeps(work, *rings, o, &cache);
     current = t.finish(s.moves);
   }
   {
     StageTimer t(work, stages, "optimize", current, options.threads);
-    if (!rings) rings.emplace(work);
+    if (!rings) rings.emplace(work, options.threads);
     const bool everywhere = options.smoother == Smoother::optimize;
     const OptimizeStats s = optimize_worst_quality(work, *rings, everywhere ? options.smooth_sweeps : kOptimizeSweeps,
-                                                   everywhere ? 1.0 : kOptimizeTarget, &cache);
+                                                   everywhere ? 1.0 : kOptimizeTarget, &cache, options.threads);
     current = t.finish(s.moves);
   }
   return stages;

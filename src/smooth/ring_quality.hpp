@@ -10,6 +10,7 @@
 #include "core/work_mesh.hpp"
 #include "geometry/convex_quad.hpp"
 #include "smooth/node_rings.hpp"
+#include "smooth/parallel_ranges.hpp"
 
 namespace quadsplit::detail {
 
@@ -41,13 +42,17 @@ inline double checked_quad_quality(const Point& p, const Point& a, const Point& 
   return sj;
 }
 
-/// Per-quad scaled Jacobian of every quad (the smoothers' cache), -1 for a quad that is not valid.
-inline std::vector<double> quad_qualities(const WorkMesh& work) {
+/// Per-quad scaled Jacobian of every quad (the smoothers' cache), -1 for a
+/// quad that is not valid. threads > 1 (0: every core) fills large caches
+/// in that many ranges (each value is computed alone: the same for any count).
+inline std::vector<double> quad_qualities(const WorkMesh& work, int threads = 1) {
   std::vector<double> sj(work.quads.size());
-  for (std::size_t k = 0; k < work.quads.size(); ++k) {
-    const Quad& q = work.quads[k];
-    sj[k] = checked_quad_quality(work.pts[q[0]], work.pts[q[1]], work.pts[q[2]], work.pts[q[3]], work.clearance);
-  }
+  parallel_ranges(work.quads.size(), threads, 50000, [&](std::size_t b, std::size_t e, std::size_t) {
+    for (std::size_t k = b; k < e; ++k) {
+      const Quad& q = work.quads[k];
+      sj[k] = checked_quad_quality(work.pts[q[0]], work.pts[q[1]], work.pts[q[2]], work.pts[q[3]], work.clearance);
+    }
+  });
   return sj;
 }
 

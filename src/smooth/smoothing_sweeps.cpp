@@ -2,12 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <atomic>
 #include <vector>
 
+#include "smooth/parallel_ranges.hpp"
 #include "smooth/ring_quality.hpp"
 
 namespace quadsplit::detail {
 namespace {
+
+constexpr std::size_t kNodesPerThread = 20000;  // below this a thread costs more than it saves
 
 // Mean of the edge neighbours; `h2` gets the mean squared edge length.
 Point laplace_target(const WorkMesh& work, const NodeRings& rings, NodeId v, double& h2) {
@@ -76,69 +80,88 @@ SmoothStats smoothing_sweeps(WorkMesh& work, const NodeRings& rings, const Sweep
   std::vector<double>& sj = cache ? *cache : own;
   double floor = 0.0;
   if (o.quality_guard) {
-    if (sj.size() != work.quads.size()) sj = quad_qualities(work);
+    if (sj.size() != work.quads.size()) sj = quad_qualities(work, o.threads);
     floor = std::max(o.floor, min_of(sj) + 1e-12);
   }
-  std::vector<double> trial(static_cast<std::size_t>(rings.max_ring));
   // With a tolerance, a sweep after the first visits only the nodes in the
-  // rings of the nodes the previous sweep moved (in node order): O(moved).
+  // rings of the nodes the previous sweep moved: the sweep stamps them in
+  // queued[(s + 1) & 1], the next one reads them there.
   const bool track = o.tolerance > 0.0;
-  std::vector<NodeId> active, next;
-  std::vector<int> queued(track ? nv : 0, -1);  // sweep a node is queued for
+  std::vector<int> queued[2];
+  if (track) queued[0].assign(nv, -1), queued[1].assign(nv, -1);
   const double tol2 = o.tolerance * o.tolerance;
-  auto queue = [&](NodeId x, int sweep) {
-    if (rings.movable[x] && queued[x] != sweep) {
-      queued[x] = sweep;
-      next.push_back(x);
-    }
+  const std::size_t max_chunks = chunk_count(std::size_t{1} << 40, o.threads, 1);
+  struct Scratch {
+    std::vector<double> trial;
+    std::size_t moves = 0, refused = 0;
   };
-  for (int s = 0; s < o.sweeps; ++s) {
-    const bool all = s == 0 || !track;
-    const std::size_t count = all ? nv : active.size();
-    for (std::size_t i = 0; i < count; ++i) {
-      const auto v = all ? static_cast<NodeId>(i) : active[i];
-      if (!rings.movable[v]) continue;
-      const std::int32_t b = rings.begin(v), e = rings.end(v);
-      double h2 = 0.0;
-      const Point target =
-          o.kind == SweepKind::angle ? angle_target(work, rings, v, h2) : laplace_target(work, rings, v, h2);
-      const Point old = work.pts[v];
-      double dx = o.relaxation * (target.x - old.x), dy = o.relaxation * (target.y - old.y);
-      if (track && dx * dx + dy * dy <= tol2 * h2) continue;
-      if (!std::isfinite(dx) || !std::isfinite(dy)) continue;
-      const double before = o.quality_guard ? cached_ring_quality(rings, sj, v) : 0.0;
-      bool moved = false;
-      for (int attempt = 0; attempt < 3 && !moved; ++attempt, dx *= 0.5, dy *= 0.5) {
-        const Point p{old.x + dx, old.y + dy};
-        const double after = ring_quality(work, rings, v, p, trial.data());
-        if (after < 0.0) continue;
-        if (o.quality_guard && !(after >= std::min(before, floor))) continue;
-        work.pts[v] = p;
-        moved = true;
-        if (o.quality_guard)
-          for (std::int32_t k = b; k < e; ++k) sj[rings.slots[k].quad] = trial[k - b];
-        if (track) {
-          queue(v, s + 1);
-          for (std::int32_t k = b; k < e; ++k) {
-            queue(rings.slots[k].nbr, s + 1);
-            queue(rings.slots[k].opp, s + 1);
-          }
+  std::vector<Scratch> scratch(max_chunks);
+  for (Scratch& sc : scratch) sc.trial.resize(static_cast<std::size_t>(rings.max_ring));
+  // Moves node v (if its target is far enough and the guard allows): it
+  // reads its ring's points and cache entries and writes only its own point
+  // and its quads' entries, so the nodes of one colour can move at once.
+  auto visit = [&](NodeId v, int s, Scratch& sc) {
+    const std::int32_t b = rings.begin(v), e = rings.end(v);
+    double h2 = 0.0;
+    const Point target =
+        o.kind == SweepKind::angle ? angle_target(work, rings, v, h2) : laplace_target(work, rings, v, h2);
+    const Point old = work.pts[v];
+    double dx = o.relaxation * (target.x - old.x), dy = o.relaxation * (target.y - old.y);
+    if (track && dx * dx + dy * dy <= tol2 * h2) return;
+    if (!std::isfinite(dx) || !std::isfinite(dy)) return;
+    const double before = o.quality_guard ? cached_ring_quality(rings, sj, v) : 0.0;
+    for (int attempt = 0; attempt < 3; ++attempt, dx *= 0.5, dy *= 0.5) {
+      const Point p{old.x + dx, old.y + dy};
+      const double after = ring_quality(work, rings, v, p, sc.trial.data());
+      if (after < 0.0) continue;
+      if (o.quality_guard && !(after >= std::min(before, floor))) continue;
+      work.pts[v] = p;
+      if (o.quality_guard)
+        for (std::int32_t k = b; k < e; ++k) sj[rings.slots[k].quad] = sc.trial[k - b];
+      if (track) {
+        // Several nodes of the colour may stamp one neighbour: the same value.
+        std::vector<int>& q = queued[(s + 1) & 1];
+        auto stamp = [&](NodeId x) { std::atomic_ref<int>(q[x]).store(s + 1, std::memory_order_relaxed); };
+        stamp(v);
+        for (std::int32_t k = b; k < e; ++k) {
+          stamp(rings.slots[k].nbr);
+          stamp(rings.slots[k].opp);
         }
       }
-      if (moved) {
-        ++stats.moves;
-      } else {
-        ++stats.refused;
-      }
+      ++sc.moves;
+      return;
+    }
+    ++sc.refused;
+  };
+  // The blocks' inner nodes (blocks in parallel, each in node order), then
+  // the seam nodes colour by colour (a colour's nodes in parallel): each
+  // move depends only on points the other nodes moving with it do not
+  // write, so the result is the same for every thread count.
+  for (int s = 0; s < o.sweeps; ++s) {
+    const bool all = s == 0 || !track;
+    const std::vector<int>* now = all ? nullptr : &queued[s & 1];
+    std::size_t moved_before = 0;
+    for (const Scratch& sc : scratch) moved_before += sc.moves;
+    auto run = [&](const NodeId* nodes, std::size_t b, std::size_t e, Scratch& sc) {
+      for (std::size_t i = b; i < e; ++i)
+        if (!now || (*now)[nodes[i]] == s) visit(nodes[i], s, sc);
+    };
+    for_each_item(rings.blocks(), chunk_count(rings.blocks(), o.threads, 1), [&](std::size_t block, std::size_t worker) {
+      run(rings.inner_nodes.data(), static_cast<std::size_t>(rings.inner_start[block]),
+          static_cast<std::size_t>(rings.inner_start[block + 1]), scratch[worker]);
+    });
+    for (int c = 0; c < rings.colours(); ++c) {
+      const NodeId* nodes = rings.colour_nodes.data() + rings.colour_start[c];
+      const auto n = static_cast<std::size_t>(rings.colour_start[c + 1] - rings.colour_start[c]);
+      parallel_ranges(n, o.threads, kNodesPerThread,
+                      [&](std::size_t b, std::size_t e, std::size_t chunk) { run(nodes, b, e, scratch[chunk]); });
     }
     ++stats.sweeps;
-    if (track) {
-      std::sort(next.begin(), next.end());
-      active.swap(next);
-      next.clear();
-      if (active.empty()) break;
-    }
+    std::size_t moved_after = 0;
+    for (const Scratch& sc : scratch) moved_after += sc.moves;
+    if (track && moved_after == moved_before) break;  // nothing queued for the next sweep
   }
+  for (const Scratch& sc : scratch) stats.moves += sc.moves, stats.refused += sc.refused;
   return stats;
 }
 

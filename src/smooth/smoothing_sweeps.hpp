@@ -30,6 +30,8 @@ struct SweepOptions {
   /// drops. Without it, only validity (strictly convex, clear) is guarded.
   bool quality_guard = true;
   double floor = 0.5;
+  /// Threads for large colours (0 = every core); the result is the same for every count.
+  int threads = 1;
 };
 
 struct SmoothStats {
@@ -38,9 +40,11 @@ struct SmoothStats {
   std::size_t refused = 0;  ///< moves dropped by the guard
 };
 
-/// In node order, each movable node moves `relaxation` x the way to its
-/// target. A move the guard refuses is halved twice, then dropped. O(nodes)
-/// per sweep; no allocation inside the sweeps. `cache`, if given, holds (or,
+/// Colour by colour (rings.colour_nodes), each movable node moves
+/// `relaxation` x the way to its target; the nodes of a colour share no
+/// quad, so they move in parallel and the result does not depend on the
+/// thread count. A move the guard refuses is halved twice, then dropped.
+/// O(nodes) per sweep; no allocation inside the sweeps. `cache`, if given, holds (or,
 /// when empty, receives) each quad's checked scaled Jacobian and is kept
 /// current, so that the next stage need not recompute it.
 SmoothStats smoothing_sweeps(WorkMesh& work, const NodeRings& rings, const SweepOptions& options,
