@@ -65,36 +65,33 @@ NodeRings::NodeRings(const WorkMesh& work, int threads) {
     }
   }
   movable.assign(nv, 0);
+  std::vector<std::uint8_t> seam(nv, 0);
   std::vector<std::int32_t> ring_max(chunks, 0);
   for_chunks(nv, chunks, [&](std::size_t vb, std::size_t ve, std::size_t c) {
     std::int32_t m = 0;
     for (std::size_t v = vb; v < ve; ++v) {
       const std::int32_t b = start[v], e = start[v + 1];
       m = std::max(m, e - b);
-      if (work.fixed[v] || e - b < 3) continue;
-      if (order_ring(slots, b, e)) movable[v] = 1;
-    }
-    ring_max[c] = m;
-  });
-  for (std::int32_t m : ring_max) max_ring = std::max(max_ring, m);
-  // Inner and seam nodes.
-  colour.assign(nv, -1);
-  std::vector<std::uint8_t> seam(nv, 0);
-  for_chunks(nv, chunks, [&](std::size_t vb, std::size_t ve, std::size_t) {
-    for (std::size_t v = vb; v < ve; ++v) {
-      if (!movable[v]) continue;
-      const std::int32_t block = static_cast<std::int32_t>(v) / kBlockNodes;
-      for (std::int32_t i = start[v]; i < start[v + 1]; ++i) {
+      if (work.fixed[v] || e - b < 3 || !order_ring(slots, b, e)) continue;
+      movable[v] = 1;
+      // A seam node has a quad neighbour in another block that may move
+      // (any node not fixed: a superset of the movable ones, known now).
+      const auto block = static_cast<std::int32_t>(v) / kBlockNodes;
+      for (std::int32_t i = b; i < e; ++i) {
         const NodeId a = slots[i].nbr, o = slots[i].opp;
-        if ((movable[a] && a / kBlockNodes != block) || (movable[o] && o / kBlockNodes != block)) {
+        if ((!work.fixed[a] && a / kBlockNodes != block) || (!work.fixed[o] && o / kBlockNodes != block)) {
           seam[v] = 1;
           break;
         }
       }
     }
+    ring_max[c] = m;
   });
+  for (std::int32_t m : ring_max) max_ring = std::max(max_ring, m);
+  colour.assign(nv, -1);
   const std::size_t nblocks = (nv + kBlockNodes - 1) / kBlockNodes;
   inner_start.assign(nblocks + 1, 0);
+  inner_nodes.reserve(nv);
   std::vector<std::int32_t> count;
   for (std::size_t v = 0; v < nv; ++v) {
     if (!movable[v]) continue;

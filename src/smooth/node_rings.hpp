@@ -30,8 +30,8 @@ struct NodeRings {
   std::vector<std::uint8_t> movable;
   std::int32_t max_ring = 0;        ///< most quads around one node
   /// The schedule of the parallel sweeps. Node ids are cut into blocks of
-  /// kBlockNodes; a movable node is *inner* if no other movable node of
-  /// its quads lies in another block, else a *seam* node. Inner nodes of
+  /// kBlockNodes; a movable node is *inner* if no other node of its quads
+  /// that is not fixed lies in another block, else a *seam* node. Inner nodes of
   /// different blocks share no quad, so the blocks' inner nodes can move at
   /// the same time, each block in node order (Gauss-Seidel as before).
   /// Then the seam nodes move colour by colour: no two seam nodes of one
