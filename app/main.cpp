@@ -1,6 +1,6 @@
 // quadsplit command-line tool:
 //   quadsplit mesh INPUT.poly|INPUT.json -o OUT [--size H] [--smooth N] [--smoother laplace|angle|optimize]
-//                 [--no-cleanup] [--threads N] [--report REPORT.json]
+//                 [--no-cleanup] [--no-mapped] [--threads N] [--report REPORT.json]
 //   quadsplit INPUT -o OUT [...]    (the same: `mesh` is the default subcommand)
 //   quadsplit check MESH [--poly INPUT] [--report CHECK.json]
 // Exit codes: 0 success; 2 bad input or options; 1 meshing, output or other failure.
@@ -51,6 +51,7 @@ struct MeshCommand {
   // Quality stages (issue 5): --smoother laplace|angle|optimize, --no-cleanup.
   quadsplit::Smoother smoother = quadsplit::MeshOptions{}.smoother;
   bool no_cleanup = false;
+  bool no_mapped = false;  ///< --no-mapped: split logical rectangles too (MeshOptions::mapped_patches)
   std::size_t max_quads = quadsplit::MeshOptions{}.max_quads;  ///< --max-quads; 0: no limit
 };
 
@@ -176,6 +177,7 @@ void run_mesh(const MeshCommand& cmd) {
   options.threads = cmd.threads;
   options.smoother = cmd.smoother;
   options.cleanup = !cmd.no_cleanup;
+  options.mapped_patches = !cmd.no_mapped;
   options.max_quads = cmd.max_quads;
   const quadsplit::QuadMesh mesh = quadsplit::mesh(domain, options);
   timings.mesh = mesh.times.mesh;
@@ -234,6 +236,8 @@ int main(int argc, char** argv) {
                    "of every node); laplace and angle are followed by optimisation of the worst quads")
       ->transform(CLI::CheckedTransformer(smoothers, CLI::ignore_case));
   mesh->add_flag("--no-cleanup", cmd.no_cleanup, "skip the topological clean-up (edge swaps, diagonal collapses)");
+  mesh->add_flag("--no-mapped", cmd.no_mapped,
+                 "split 4-sided sub-loops line by line instead of filling them with their structured grid");
   mesh->add_option("--max-quads", cmd.max_quads,
                    "refuse (exit 2) a domain whose estimated quad count is above this, before meshing; 0 for no limit")
       ->check(CLI::NonNegativeNumber)

@@ -57,6 +57,14 @@ struct MeshOptions {
   /// edge length^2, plus what the size sources add) exceeds this, with an
   /// InputError before any splitting; 0 = no limit. The CLI's --max-quads.
   std::size_t max_quads = 50'000'000;
+  /// Fill every loop met during splitting that is a logical rectangle (4
+  /// corners of 45..135 degrees, the other nodes within 30 degrees of
+  /// straight, opposite sides with equal edge counts) with its structured
+  /// grid by transfinite interpolation, in O(quads), instead of splitting it
+  /// line by line; kept only if every quad is strictly convex with scaled
+  /// Jacobian >= 0.5, else the loop is split as usual. The CLI's --no-mapped
+  /// turns it off.
+  bool mapped_patches = true;
 };
 
 /// A mesh edge with the tag of the input edge it came from.

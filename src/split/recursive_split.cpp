@@ -14,6 +14,7 @@
 #include "geometry/convex_quad.hpp"
 #include "core/line_nodes.hpp"
 #include "quadsplit/errors.hpp"
+#include "split/mapped_patch.hpp"
 #include "split/six_node.hpp"
 #include "split/split_search.hpp"
 #include "split/triangle_fallback.hpp"
@@ -99,6 +100,10 @@ void split_loops(std::vector<Pending>& stack, WorkMesh& work, const MeshOptions&
     }
     if (n == 6 && resolve_six(walk, work)) {
       ++stats.six_node;
+      continue;
+    }
+    if (options.mapped_patches && n >= kMinMappedNodes && fill_mapped_patch(walk, work)) {
+      ++stats.mapped;  // a logical rectangle: its structured grid, without split searches
       continue;
     }
     std::optional<SplitChoice> split;
@@ -210,6 +215,7 @@ void merge(TaskResult& r, const WorkMesh& base_mesh, WorkMesh& work, SplitStats&
   stats.splits += r.stats.splits;
   stats.six_node += r.stats.six_node;
   stats.fallbacks += r.stats.fallbacks;
+  stats.mapped += r.stats.mapped;
   pool.give(std::move(r.local));
   r = TaskResult{};
 }

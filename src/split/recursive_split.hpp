@@ -15,6 +15,7 @@ struct SplitStats {
   std::size_t splits = 0;         ///< splitting lines placed
   std::size_t six_node = 0;       ///< 6-node loops resolved by the case table
   std::size_t fallbacks = 0;      ///< loops quadrangulated by the triangle fallback
+  std::size_t mapped = 0;         ///< logical rectangles filled by their structured grid (mapped_patch.hpp)
 };
 
 /// Places the nodes of a chosen splitting line in `work` and returns the two
