@@ -23,7 +23,7 @@ inline constexpr double kStraightToleranceDeg = 30.0;
 /// Smallest walk the fill takes. Smaller rectangles are split into the same
 /// grid topology at little cost, and their slightly different node positions
 /// (straight lines placed by spacing instead of the interpolated grid) only
-/// steer the clean-up and smoothing elsewhere: with 8 as the limit, 8 of the
+/// steer the clean-up and smoothing elsewhere: with 8 as the limit, 10 of the
 /// 39 paper and external cases ended with a lower minimum scaled Jacobian or
 /// more irregular nodes, with 32 two, with 64 none (docs/benchmarks.md).
 inline constexpr int kMinMappedNodes = 64;
