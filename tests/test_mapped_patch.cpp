@@ -211,7 +211,8 @@ TEST(MappedPatch, RejectsAConcaveSideAndABentSide) {
   // A step in the bottom side: a reflex node (interior 270 degrees), the
   // opposite side counts still equal.
   std::vector<Point> p = rectangle(20, 14, 20, 14);
-  for (int k = 11; k <= 20; ++k) p[k].y = 1;  // bottom nodes 11.. up by 1: corners at 10 (90) and 11 (270)
+  for (int k = 11; k <= 20; ++k) p[k].y = 1;  // bottom nodes 11.. up by 1,
+  p[11].x = 10;                                // node 11 straight above 10: turns of +90 and -90 (interior 270)
   for (int k = 21; k <= 34; ++k) p[k].y = 1 + (p[k].y) * 13.0 / 14.0;
   LoopMesh m = loop_mesh(p);
   EXPECT_FALSE(detect_rectangle(m.walk, m.work));
