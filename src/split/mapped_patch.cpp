@@ -94,6 +94,23 @@ bool source_finer_inside(const WorkMesh& work, const Point& lo, const Point& hi,
   return false;
 }
 
+// The grid's points, wanted sizes and node ids, reused from patch to patch
+// on each thread; a large patch's arrays (a 10^6-quad square: 28 MB) are
+// given back when it is done, not kept to the process's peak memory.
+struct GridScratch {
+  std::vector<Point> grid;
+  std::vector<double> size;
+  std::vector<NodeId> id;
+};
+constexpr std::size_t kKeptGridPoints = std::size_t{1} << 16;
+
+struct ReleaseIfLarge {
+  GridScratch& s;
+  ~ReleaseIfLarge() {
+    if (s.grid.capacity() > kKeptGridPoints) s = GridScratch{};
+  }
+};
+
 }  // namespace
 
 std::optional<RectangleSides> detect_rectangle(const Walk& walk, const WorkMesh& work) {
@@ -153,8 +170,10 @@ bool fill_mapped_patch(const Walk& walk, WorkMesh& work) {
   side_fractions(J, right, work, fr);
 
   const std::size_t W = static_cast<std::size_t>(I) + 1;
-  static thread_local std::vector<Point> grid;
-  static thread_local std::vector<double> size;
+  static thread_local GridScratch scratch;
+  const ReleaseIfLarge release{scratch};
+  std::vector<Point>& grid = scratch.grid;
+  std::vector<double>& size = scratch.size;
   grid.resize(W * (static_cast<std::size_t>(J) + 1));
   size.resize(grid.size());
   auto g = [&](int i, int j) -> Point& { return grid[static_cast<std::size_t>(j) * W + static_cast<std::size_t>(i)]; };
@@ -197,7 +216,7 @@ bool fill_mapped_patch(const Walk& walk, WorkMesh& work) {
     }
 
   // Valid: commit. Interior nodes row by row, then the quads.
-  static thread_local std::vector<NodeId> id;
+  std::vector<NodeId>& id = scratch.id;
   id.resize(grid.size());
   auto gid = [&](int i, int j) -> NodeId& { return id[static_cast<std::size_t>(j) * W + static_cast<std::size_t>(i)]; };
   for (int i = 0; i <= I; ++i) {
