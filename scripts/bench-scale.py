@@ -273,7 +273,7 @@ def targets(results):
 
 
 # Hand-written sections of the page (measured by other tools) that a rewrite keeps.
-KEPT_SECTIONS = ("## Parallel smoothing",)
+KEPT_SECTIONS = ("## Parallel smoothing", "## Mapped patches")
 
 
 def kept_sections(path):
@@ -363,25 +363,8 @@ def write_doc(path, results, info, args, command, png):
               "its output is printed, not recorded here), then this scale series (`make bench-scale`). "
               "`make bench-scale BENCH_SCALE_FLAGS=--with-1e7` adds 10^7 quads, `--no-gmsh` skips Gmsh; "
               "`--from-results build/bench-scale/results.json` rewrites this page and the plot without measuring.", ""]
-    lines += kept_sections(path)
     with open(path, "w") as f:
         f.write("\n".join(lines))
-
-
-def kept_sections(path, titles=("## Mapped patches",)):
-    """Hand-measured sections of the old page (by title, up to the next "## "), carried over unchanged."""
-    try:
-        with open(path) as f:
-            old = f.read().split("\n")
-    except OSError:
-        return []
-    kept, inside = [], False
-    for line in old:
-        if line.startswith("## "):
-            inside = line.strip() in titles
-        if inside:
-            kept.append(line)
-    return kept + [""] if kept and kept[-1] != "" else kept
 
 
 def main():
