@@ -37,6 +37,9 @@ add_executable(quadsplit_cli app/main.cpp)
 set_target_properties(quadsplit_cli PROPERTIES OUTPUT_NAME quadsplit)
 target_link_libraries(quadsplit_cli PRIVATE quadsplit quadsplit_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_sources(quadsplit_cli PRIVATE app/check_command.cpp)
+if(NOT QUADSPLIT_SANITIZE)
+  target_sources(quadsplit_cli PRIVATE app/huge_page_new.cpp)  # the sanitizers bring their own operator new
+endif()
 
 if(QUADSPLIT_BUILD_TESTS)
   enable_testing()

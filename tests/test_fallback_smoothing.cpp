@@ -254,9 +254,11 @@ TEST(Smoothing, ChevronWouldInvertUnderPlainLaplacian) {
     if (w.fixed[v]) {
       EXPECT_EQ(w.pts[v], before[v]) << "fixed node " << v << " moved";
     }
-  // It moved up, towards the mean, but stayed below (0, 1).
-  EXPECT_GT(w.pts[centre].y, 0.5);
-  EXPECT_LT(w.pts[centre].y, 1.0);
+  // It moved up, towards the mean, but stayed below (0, 1), and at least the
+  // edge floor (core/edge_floor.hpp: a quarter of its mean edge, about 0.52
+  // at the start) away from it.
+  EXPECT_GT(w.pts[centre].y, 0.3);
+  EXPECT_LT(w.pts[centre].y, 1.0 - 0.4);
   EXPECT_DOUBLE_EQ(w.pts[centre].x, 0.0);
 }
 

@@ -39,6 +39,24 @@ std::vector<std::string> inputs() {
 
 class EveryInput : public ::testing::TestWithParam<std::string> {};
 
+// The moves maximise corner sines, which do not see edge lengths: without
+// the edge floor of core/edge_floor.hpp they walked nodes onto neighbours
+// (examples/two_holes.json: an edge 1/887 of its quad's longest; bracket.json
+// 1/1.9e6). No stage may leave a much more stretched quad than splitting made.
+TEST_P(EveryInput, NoStageCollapsesAnEdge) {
+  const quadsplit::Domain domain = quadsplit::read_domain(GetParam());
+  MeshOptions raw;
+  raw.smooth_sweeps = 0;
+  raw.cleanup = false;
+  const double split_ar = quadsplit::summarize_quality(quadsplit::mesh(domain, raw)).max_aspect_ratio;
+  for (Smoother smoother : {Smoother::laplace, Smoother::angle, Smoother::optimize}) {
+    MeshOptions o;
+    o.smoother = smoother;
+    const double ar = quadsplit::summarize_quality(quadsplit::mesh(domain, o)).max_aspect_ratio;
+    EXPECT_LE(ar, std::max(2.0 * split_ar, 20.0)) << "smoother " << static_cast<int>(smoother);
+  }
+}
+
 TEST_P(EveryInput, NoStageLowersTheMinimumScaledJacobian) {
   const quadsplit::Domain domain = quadsplit::read_domain(GetParam());
   for (Smoother smoother : {Smoother::laplace, Smoother::angle, Smoother::optimize})

@@ -7,6 +7,7 @@
 
 #include "cleanup/irregular_count.hpp"
 #include "cleanup/quad_topology.hpp"
+#include "core/edge_floor.hpp"
 #include "smooth/ring_quality.hpp"
 
 namespace quadsplit::detail {
@@ -254,13 +255,24 @@ class Cleanup {
         const NodeId v = nodes[i];
         if (!t_.star(v, star2_) || star2_.empty()) continue;
         polish_quads_.clear();
-        double h = INFINITY;
+        double h = INFINITY, mean = 0.0;
         const Point p0 = t_.work.pts[v];
         for (std::int32_t e : star2_) {
           polish_quads_.push_back(e >> 2);
           const Point& q = t_.work.pts[t_.to(e)];
-          h = std::min(h, std::hypot(q.x - p0.x, q.y - p0.y));
+          const double l = std::hypot(q.x - p0.x, q.y - p0.y);
+          h = std::min(h, l);
+          mean += l / static_cast<double>(star2_.size());
         }
+        // core/edge_floor.hpp: no edge at v shorter than this after the move.
+        const double floor = std::min(h, kMinEdgeFraction * mean);
+        const auto too_short = [&](const Point& p) {
+          for (std::int32_t e : star2_) {
+            const Point& q = t_.work.pts[t_.to(e)];
+            if ((q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y) < floor * floor) return true;
+          }
+          return false;
+        };
         auto worst = [&]() {
           double m = 2.0;
           for (std::int32_t q : polish_quads_) m = std::min(m, quality(t_.work.quads[q]));
@@ -273,7 +285,9 @@ class Cleanup {
             bool improved = false;
             const Point c = best_p;
             for (const auto& d : kDir) {
-              t_.work.pts[v] = {c.x + step * d[0], c.y + step * d[1]};
+              const Point p{c.x + step * d[0], c.y + step * d[1]};
+              if (too_short(p)) continue;
+              t_.work.pts[v] = p;
               const double q = worst();
               if (q > best + 1e-9) best = q, best_p = t_.work.pts[v], improved = true;
             }

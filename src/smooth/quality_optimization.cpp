@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/edge_floor.hpp"
 #include "smooth/parallel_ranges.hpp"
 #include "smooth/ring_quality.hpp"
 
@@ -14,15 +15,26 @@ namespace {
 constexpr std::size_t kQuadsPerThread = 50000;  // below these a thread costs more than it saves
 constexpr std::size_t kNodesPerThread = 2000;
 
-double shortest_edge(const WorkMesh& work, const NodeRings& rings, NodeId v) {
+// Squared length of the shortest edge at v with v at p.
+double shortest_edge2(const WorkMesh& work, const NodeRings& rings, NodeId v, const Point& p) {
   double m = INFINITY;
-  const Point& p = work.pts[v];
   for (std::int32_t k = rings.begin(v); k < rings.end(v); ++k) {
     const Point& q = work.pts[rings.slots[k].nbr];
     m = std::min(m, (q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y));
   }
-  return std::sqrt(m);
+  return m;
 }
+
+double mean_edge(const WorkMesh& work, const NodeRings& rings, NodeId v) {
+  double sum = 0.0;
+  const Point& p = work.pts[v];
+  for (std::int32_t k = rings.begin(v); k < rings.end(v); ++k) {
+    const Point& q = work.pts[rings.slots[k].nbr];
+    sum += std::sqrt((q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y));
+  }
+  return sum / static_cast<double>(rings.end(v) - rings.begin(v));
+}
+
 
 constexpr double kDirs[8][2] = {{1, 0},  {0.7071067811865476, 0.7071067811865476},   {0, 1},
                                 {-0.7071067811865476, 0.7071067811865476},           {-1, 0},
@@ -56,6 +68,7 @@ OptimizeStats optimize_worst_quality(WorkMesh& work, const NodeRings& rings, int
   // Sweep in which a node's ring last changed: a node whose ring did not
   // change since its last search would find the same (no) move again.
   std::vector<int> changed(work.size(), 0);
+  std::vector<double> first_mean(work.size(), -1.0);  // written only by the search of its own node
   // Pattern search at v; moves it if that raises its ring's worst moving corner.
   auto search = [&](NodeId v, int s, Scratch& sc) {
     const double cached = cached_ring_quality(rings, sj, v);
@@ -64,7 +77,13 @@ OptimizeStats optimize_worst_quality(WorkMesh& work, const NodeRings& rings, int
     double best = ring_moving_quality(work, rings, v, start, sc.best_trial.data());
     if (best < 0.0) return;
     Point best_pos = start;
-    const double h = shortest_edge(work, rings, v);
+    const double h2 = shortest_edge2(work, rings, v, start);
+    const double h = std::sqrt(h2);
+    // The mean at the node's first search: a floor that moved with the
+    // edges would let them shrink by the fraction again at every sweep.
+    if (first_mean[v] < 0.0) first_mean[v] = mean_edge(work, rings, v);
+    const double floor = std::min(h, kMinEdgeFraction * first_mean[v]);
+    const double floor2 = floor * floor;
     for (double step = 0.25 * h; step > 0.01 * h; step *= 0.5) {
       bool improved = true;
       for (int walk = 0; improved && walk < 4; ++walk) {
@@ -72,6 +91,7 @@ OptimizeStats optimize_worst_quality(WorkMesh& work, const NodeRings& rings, int
         const Point centre = best_pos;
         for (const auto& d : kDirs) {
           const Point p{centre.x + step * d[0], centre.y + step * d[1]};
+          if (shortest_edge2(work, rings, v, p) < floor2) continue;
           const double q = ring_moving_quality(work, rings, v, p, sc.trial.data());
           if (q > best + 1e-9) {
             best = q;
