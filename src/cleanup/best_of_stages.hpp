@@ -11,8 +11,11 @@
 
 namespace quadsplit::detail {
 
-/// Meshes up to this many quads (after splitting) get the alternatives.
-inline constexpr std::size_t kBestOfMaxQuads = 25000;
+/// Meshes up to this many quads (after splitting) get the alternatives: they
+/// triple the time of the quality stages, which above this size would cost
+/// the 20x lead over Gmsh at 10^4 quads (two_holes_1e4: smooth 0.13 s with
+/// them, against Gmsh 0.9 s for the whole mesh).
+inline constexpr std::size_t kBestOfMaxQuads = 5000;
 
 /// Irregular interior nodes of a mesh: nodes of its quads that are on no
 /// edge used by one quad only, and have a quad count other than 4.

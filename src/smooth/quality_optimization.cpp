@@ -92,7 +92,7 @@ OptimizeStats optimize_worst_quality(WorkMesh& work, const NodeRings& rings, int
         for (const auto& d : kDirs) {
           const Point p{centre.x + step * d[0], centre.y + step * d[1]};
           if (shortest_edge2(work, rings, v, p) < floor2) continue;
-          const double q = ring_moving_quality(work, rings, v, p, sc.trial.data());
+          const double q = ring_moving_quality(work, rings, v, p, sc.trial.data(), best + 1e-9);
           if (q > best + 1e-9) {
             best = q;
             best_pos = p;

@@ -58,7 +58,11 @@ inline std::vector<double> quad_qualities(const WorkMesh& work, int threads = 1)
 
 /// Worst scaled Jacobian of v's quads with v at p; writes each quad's value
 /// to out[0 .. ring size). Returns -1 as soon as one quad is invalid.
-inline double ring_quality(const WorkMesh& work, const NodeRings& rings, NodeId v, const Point& p, double* out) {
+/// With `at_least`, it may stop at the first quad below that and return its
+/// value (< at_least, out[] then incomplete): a guard that only accepts
+/// at_least or more decides the same.
+inline double ring_quality(const WorkMesh& work, const NodeRings& rings, NodeId v, const Point& p, double* out,
+                           double at_least = -INFINITY) {
   const std::int32_t b = rings.begin(v), e = rings.end(v);
   double worst = 2.0;
   for (std::int32_t i = b; i < e; ++i) {
@@ -66,6 +70,7 @@ inline double ring_quality(const WorkMesh& work, const NodeRings& rings, NodeId 
     const double q = checked_quad_quality(p, work.pts[rings.slots[i].nbr], work.pts[rings.slots[i].opp], work.pts[next],
                                           work.clearance);
     if (q < 0.0) return -1.0;
+    if (q < at_least) return q;
     out[i - b] = q;
     worst = std::min(worst, q);
   }
@@ -78,7 +83,12 @@ inline double ring_quality(const WorkMesh& work, const NodeRings& rings, NodeId 
 /// value is not stalled by a quad whose worst corner v cannot change (a
 /// sharp boundary corner across the quad), and it never lowers the ring's
 /// worst quad: that is the smaller of this value and the fixed corners.
-inline double ring_moving_quality(const WorkMesh& work, const NodeRings& rings, NodeId v, const Point& p, double* out) {
+/// With `at_most`, it may stop early, at the first quad whose moving corners
+/// are no better than that, and return a value <= at_most (out[] then
+/// incomplete): a search that only takes a position better than at_most
+/// decides the same.
+inline double ring_moving_quality(const WorkMesh& work, const NodeRings& rings, NodeId v, const Point& p, double* out,
+                                  double at_most = -INFINITY) {
   const std::int32_t b = rings.begin(v), e = rings.end(v);
   double worst = 2.0;
   for (std::int32_t i = b; i < e; ++i) {
@@ -89,6 +99,7 @@ inline double ring_moving_quality(const WorkMesh& work, const NodeRings& rings, 
     if (q < 0.0) return -1.0;
     out[i - b] = q;
     worst = std::min(worst, moving);
+    if (worst <= at_most) return worst;
   }
   return worst;
 }

@@ -130,7 +130,8 @@ SmoothStats smoothing_sweeps(WorkMesh& work, const NodeRings& rings, const Sweep
     for (int attempt = 0; attempt < 3; ++attempt, dx *= 0.5, dy *= 0.5) {
       const Point p{old.x + dx, old.y + dy};
       if (too_short(p)) continue;
-      const double after = ring_quality(work, rings, v, p, sc.trial.data());
+      const double after =
+          ring_quality(work, rings, v, p, sc.trial.data(), o.quality_guard ? std::min(before, floor) : -INFINITY);
       if (after < 0.0) continue;
       if (o.quality_guard && !(after >= std::min(before, floor))) continue;
       work.pts[v] = p;
