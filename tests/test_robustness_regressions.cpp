@@ -16,6 +16,14 @@ namespace {
 
 const std::string kData = QUADSPLIT_TEST_DATA;
 
+// Meshes tests/data/regressions/NAME: a valid mesh of more than 100 quads.
+void expect_valid_mesh(const std::string& name) {
+  const quadsplit::Domain domain = quadsplit::read_poly(kData + "/regressions/" + name);
+  const quadsplit::QuadMesh mesh = quadsplit::mesh(domain);
+  EXPECT_TRUE(quadsplit::check_mesh(mesh, domain).ok()) << name;
+  EXPECT_GT(mesh.quads.size(), 100u) << name;
+}
+
 // The triangle fallback tries ear clipping twice (with, then without the
 // sliver clearance); the second pass used to append its triangles to the
 // first pass's, so a loop that only the second pass can do always failed.
@@ -37,31 +45,21 @@ TEST(Regression, FallbackSecondPassStartsFromScratch) {
 }
 
 TEST(Regression, HoleNearlyTouchingTwoSidesMeshes) {
-  const std::string path = kData + "/regressions/touching_holes_gap_7e-9.poly";
-  const quadsplit::Domain domain = quadsplit::read_poly(path);
-  const quadsplit::QuadMesh mesh = quadsplit::mesh(domain);
-  EXPECT_TRUE(quadsplit::check_mesh(mesh, domain).ok());
-  EXPECT_GT(mesh.quads.size(), 100u);
+  expect_valid_mesh("touching_holes_gap_7e-9.poly");
 }
 
 // touching_holes seed 187: a 10-node channel loop (holes 1e-9..1e-3 of the
 // box apart) for which every triangulation has a needle that rounding cannot
 // split; the fallback now tries quads from the loop's own nodes.
 TEST(Regression, TouchingHolesChannelByDirectQuads) {
-  const quadsplit::Domain domain = quadsplit::read_poly(kData + "/regressions/touching_holes_187_direct_quads.poly");
-  const quadsplit::QuadMesh mesh = quadsplit::mesh(domain);
-  EXPECT_TRUE(quadsplit::check_mesh(mesh, domain).ok());
-  EXPECT_GT(mesh.quads.size(), 100u);
+  expect_valid_mesh("touching_holes_187_direct_quads.poly");
 }
 
 // touching_holes seed 148 (offset 1.2e13): no triangulation and no quads from
 // its own nodes fit a 10-node loop, but a bare diagonal cuts it into two that
 // the fallback can do.
 TEST(Regression, TouchingHolesLoopCutByBareDiagonal) {
-  const quadsplit::Domain domain = quadsplit::read_poly(kData + "/regressions/touching_holes_148_diagonal_cut.poly");
-  const quadsplit::QuadMesh mesh = quadsplit::mesh(domain);
-  EXPECT_TRUE(quadsplit::check_mesh(mesh, domain).ok());
-  EXPECT_GT(mesh.quads.size(), 100u);
+  expect_valid_mesh("touching_holes_148_diagonal_cut.poly");
 }
 
 // touching_holes seed 199: a 14-node loop between holes nearly touching;
@@ -69,19 +67,13 @@ TEST(Regression, TouchingHolesLoopCutByBareDiagonal) {
 // such pieces fit, until the pieces of a cut could also be 6-node loops
 // done by a 6-node pattern without the sliver clearance.
 TEST(Regression, TouchingHolesSlitMouthBySixNodePattern) {
-  const quadsplit::Domain domain = quadsplit::read_poly(kData + "/regressions/touching_holes_199_six_node_half.poly");
-  const quadsplit::QuadMesh mesh = quadsplit::mesh(domain);
-  EXPECT_TRUE(quadsplit::check_mesh(mesh, domain).ok());
-  EXPECT_GT(mesh.quads.size(), 100u);
+  expect_valid_mesh("touching_holes_199_six_node_half.poly");
 }
 
 // touching_holes seed 353: a 24-node channel loop that needs cuts of cuts of
 // cuts (two levels were not enough) before its pieces can be done.
 TEST(Regression, TouchingHolesChannelByThreeLevelsOfCuts) {
-  const quadsplit::Domain domain = quadsplit::read_poly(kData + "/regressions/touching_holes_353_three_cuts.poly");
-  const quadsplit::QuadMesh mesh = quadsplit::mesh(domain);
-  EXPECT_TRUE(quadsplit::check_mesh(mesh, domain).ok());
-  EXPECT_GT(mesh.quads.size(), 100u);
+  expect_valid_mesh("touching_holes_353_three_cuts.poly");
 }
 
 // Quads straight from the loop's nodes: a 3 x 1 strip of 8 nodes gives its 3
