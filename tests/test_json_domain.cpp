@@ -23,6 +23,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "check/domain_area.hpp"
 #include "geometry/predicates.hpp"
 #include "io/json_curves.hpp"
 #include "io/json_text.hpp"
@@ -94,15 +95,7 @@ std::vector<double> edge_lengths(const Loop& loop) {
   return out;
 }
 
-double signed_area(const std::vector<Point>& nodes) {
-  double twice = 0.0;
-  for (std::size_t k = 0; k < nodes.size(); ++k) {
-    const Point& a = nodes[k];
-    const Point& b = nodes[(k + 1) % nodes.size()];
-    twice += a.x * b.y - a.y * b.x;
-  }
-  return 0.5 * twice;
-}
+using detail::checking::signed_area;  // check/domain_area.hpp
 
 bool has_node(const std::vector<Point>& nodes, const Point& p) {
   return std::find(nodes.begin(), nodes.end(), p) != nodes.end();

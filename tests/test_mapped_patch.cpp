@@ -11,6 +11,7 @@
 #include <numbers>
 #include <vector>
 
+#include "check/domain_area.hpp"
 #include "domain/prepare_domain.hpp"
 #include "geometry/convex_quad.hpp"
 #include "quadsplit/check.hpp"
@@ -83,15 +84,7 @@ std::vector<Point> annulus_quarter(double r0, double r1, int radial, int arc) {
   return p;
 }
 
-double signed_area(const std::vector<Point>& p) {
-  double a = 0;
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    const Point& u = p[k];
-    const Point& v = p[(k + 1) % p.size()];
-    a += u.x * v.y - u.y * v.x;
-  }
-  return 0.5 * a;
-}
+using checking::signed_area;  // check/domain_area.hpp
 
 // Fills the loop and checks the grid: I * J strictly convex
 // counter-clockwise quads covering the loop's area, every new node in

@@ -12,32 +12,7 @@
 
 namespace quadsplit::detail {
 
-IrregularCount count_irregular(const WorkMesh& work) {
-  std::vector<std::int32_t> count(work.size(), 0);
-  std::vector<std::uint64_t> edges;
-  edges.reserve(4 * work.quads.size());
-  for (const Quad& q : work.quads)
-    for (int k = 0; k < 4; ++k) {
-      const auto a = static_cast<std::uint32_t>(q[k]), b = static_cast<std::uint32_t>(q[(k + 1) % 4]);
-      ++count[q[k]];
-      edges.push_back((std::uint64_t{std::min(a, b)} << 32) | std::max(a, b));
-    }
-  std::sort(edges.begin(), edges.end());
-  std::vector<std::uint8_t> on_boundary(work.size(), 0);
-  for (std::size_t i = 0; i < edges.size();) {
-    std::size_t j = i;
-    while (j < edges.size() && edges[j] == edges[i]) ++j;
-    if (j - i == 1) on_boundary[edges[i] >> 32] = on_boundary[edges[i] & 0xffffffffu] = 1;
-    i = j;
-  }
-  IrregularCount c;
-  for (std::size_t v = 0; v < work.size(); ++v)
-    if (count[v] > 0 && !on_boundary[v]) {
-      ++c.interior;
-      if (count[v] != 4) ++c.irregular;
-    }
-  return c;
-}
+IrregularCount count_irregular(const WorkMesh& work) { return count_irregular_vertices(work.size(), work.quads); }
 
 namespace {
 
@@ -47,11 +22,16 @@ struct Outcome {
   std::size_t below_half;  // quads with an angle outside 30-150 degrees (scaled Jacobian below 0.5)
 };
 
-Outcome judge(const WorkMesh& work, int threads) {
+// One pass for the minimum and the count below 0.5 (meshes here are small).
+Outcome judge(const WorkMesh& work) {
+  double min_sj = 2.0;
   std::size_t bad = 0;
-  for (const Quad& q : work.quads)
-    bad += scaled_jacobian({work.pts[q[0]], work.pts[q[1]], work.pts[q[2]], work.pts[q[3]]}) < 0.5 ? 1 : 0;
-  return {min_scaled_jacobian(work, threads), count_irregular(work).irregular, bad};
+  for (const Quad& q : work.quads) {
+    const double sj = scaled_jacobian({work.pts[q[0]], work.pts[q[1]], work.pts[q[2]], work.pts[q[3]]});
+    min_sj = std::min(min_sj, sj);
+    bad += sj < 0.5 ? 1 : 0;
+  }
+  return {min_sj, count_irregular(work).irregular, bad};
 }
 
 // a is at least as good as b on all three counts and better on one.
@@ -83,7 +63,7 @@ void run_variant_stages(Run& run, const CleanupRules& rules, const MeshOptions& 
   rest.threads = 1;
   run.stages = improve_quality(run.work, rest);
   run.stages.insert(run.stages.begin(), cleanup);
-  run.outcome = judge(run.work, 1);
+  run.outcome = judge(run.work);
   run.done = true;
 }
 
@@ -129,7 +109,7 @@ std::vector<StageReport> improve_quality_best_of(WorkMesh& work, const MeshOptio
   Outcome best{};
   try {
     stages = improve_quality(work, options);
-    best = judge(work, options.threads);
+    best = judge(work);
   } catch (...) {
     for (std::thread& t : pool) t.join();
     throw;

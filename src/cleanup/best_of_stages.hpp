@@ -8,6 +8,7 @@
 
 #include "core/work_mesh.hpp"
 #include "quadsplit/mesh.hpp"
+#include "quality/irregular_vertices.hpp"
 
 namespace quadsplit::detail {
 
@@ -17,12 +18,8 @@ namespace quadsplit::detail {
 /// them, against Gmsh 0.9 s for the whole mesh).
 inline constexpr std::size_t kBestOfMaxQuads = 5000;
 
-/// Irregular interior nodes of a mesh: nodes of its quads that are on no
-/// edge used by one quad only, and have a quad count other than 4.
-struct IrregularCount {
-  std::size_t interior = 0;
-  std::size_t irregular = 0;
-};
+/// Irregular interior nodes of a mesh (quality/irregular_vertices.hpp, as
+/// the report counts them).
 IrregularCount count_irregular(const WorkMesh& work);
 
 /// improve_quality(work, options), and, if the clean-up is on, smoothing is

@@ -15,27 +15,6 @@ namespace {
 constexpr std::size_t kQuadsPerThread = 50000;  // below these a thread costs more than it saves
 constexpr std::size_t kNodesPerThread = 2000;
 
-// Squared length of the shortest edge at v with v at p.
-double shortest_edge2(const WorkMesh& work, const NodeRings& rings, NodeId v, const Point& p) {
-  double m = INFINITY;
-  for (std::int32_t k = rings.begin(v); k < rings.end(v); ++k) {
-    const Point& q = work.pts[rings.slots[k].nbr];
-    m = std::min(m, (q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y));
-  }
-  return m;
-}
-
-double mean_edge(const WorkMesh& work, const NodeRings& rings, NodeId v) {
-  double sum = 0.0;
-  const Point& p = work.pts[v];
-  for (std::int32_t k = rings.begin(v); k < rings.end(v); ++k) {
-    const Point& q = work.pts[rings.slots[k].nbr];
-    sum += std::sqrt((q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y));
-  }
-  return sum / static_cast<double>(rings.end(v) - rings.begin(v));
-}
-
-
 constexpr double kDirs[8][2] = {{1, 0},  {0.7071067811865476, 0.7071067811865476},   {0, 1},
                                 {-0.7071067811865476, 0.7071067811865476},           {-1, 0},
                                 {-0.7071067811865476, -0.7071067811865476},          {0, -1},

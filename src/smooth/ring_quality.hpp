@@ -104,6 +104,27 @@ inline double ring_moving_quality(const WorkMesh& work, const NodeRings& rings, 
   return worst;
 }
 
+/// Squared length of the shortest edge at v with v at p.
+inline double shortest_edge2(const WorkMesh& work, const NodeRings& rings, NodeId v, const Point& p) {
+  double m = INFINITY;
+  for (std::int32_t k = rings.begin(v); k < rings.end(v); ++k) {
+    const Point& q = work.pts[rings.slots[k].nbr];
+    m = std::min(m, (q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y));
+  }
+  return m;
+}
+
+/// Mean length of the edges at v.
+inline double mean_edge(const WorkMesh& work, const NodeRings& rings, NodeId v) {
+  double sum = 0.0;
+  const Point& p = work.pts[v];
+  for (std::int32_t k = rings.begin(v); k < rings.end(v); ++k) {
+    const Point& q = work.pts[rings.slots[k].nbr];
+    sum += std::sqrt((q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y));
+  }
+  return sum / static_cast<double>(rings.end(v) - rings.begin(v));
+}
+
 /// Worst cached value over v's quads.
 inline double cached_ring_quality(const NodeRings& rings, const std::vector<double>& sj, NodeId v) {
   double worst = 2.0;

@@ -112,24 +112,11 @@ SmoothStats smoothing_sweeps(WorkMesh& work, const NodeRings& rings, const Sweep
     if (!std::isfinite(dx) || !std::isfinite(dy)) return;
     const double before = o.quality_guard ? cached_ring_quality(rings, sj, v) : 0.0;
     // core/edge_floor.hpp: edges at v may shrink to a fraction of their mean only.
-    double shortest2 = INFINITY, mean = 0.0;
-    for (std::int32_t k = b; k < e; ++k) {
-      const Point& n = work.pts[rings.slots[k].nbr];
-      const double l2 = (n.x - old.x) * (n.x - old.x) + (n.y - old.y) * (n.y - old.y);
-      shortest2 = std::min(shortest2, l2);
-      mean += std::sqrt(l2) / static_cast<double>(e - b);
-    }
-    const double floor2 = std::min(shortest2, kMinEdgeFraction * kMinEdgeFraction * mean * mean);
-    const auto too_short = [&](const Point& p) {
-      for (std::int32_t k = b; k < e; ++k) {
-        const Point& n = work.pts[rings.slots[k].nbr];
-        if ((n.x - p.x) * (n.x - p.x) + (n.y - p.y) * (n.y - p.y) < floor2) return true;
-      }
-      return false;
-    };
+    const double keep = kMinEdgeFraction * mean_edge(work, rings, v);
+    const double floor2 = std::min(shortest_edge2(work, rings, v, old), keep * keep);
     for (int attempt = 0; attempt < 3; ++attempt, dx *= 0.5, dy *= 0.5) {
       const Point p{old.x + dx, old.y + dy};
-      if (too_short(p)) continue;
+      if (shortest_edge2(work, rings, v, p) < floor2) continue;
       const double after =
           ring_quality(work, rings, v, p, sc.trial.data(), o.quality_guard ? std::min(before, floor) : -INFINITY);
       if (after < 0.0) continue;
