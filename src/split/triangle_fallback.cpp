@@ -7,6 +7,7 @@
 #include "geometry/predicates.hpp"
 #include "geometry/wedge.hpp"
 #include "split/direct_quadrangulation.hpp"
+#include "split/free_node_placement.hpp"
 #include "split/six_node.hpp"
 
 namespace quadsplit::detail {
@@ -130,12 +131,16 @@ class EarClipper {
 
 Point lerp(const Point& a, const Point& b, double t) { return {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t}; }
 
-// Appends the quads if all are strictly convex (and, when asked, clear of
-// slivers by work.clearance).
-bool emit(WorkMesh& work, bool need_clearance, std::initializer_list<Quad> quads) {
+// What emit() requires of new quads: clear of slivers by work.clearance,
+// strictly convex, or nothing (free_node_placement moves their new nodes later).
+enum class QuadTest { clear, convex, none };
+
+// Appends the quads if all pass `test`.
+bool emit(WorkMesh& work, QuadTest test, std::initializer_list<Quad> quads) {
   for (const Quad& q : quads)
-    if (need_clearance ? !work.good_quad(q[0], q[1], q[2], q[3])
-                       : !strictly_convex(work.pts[q[0]], work.pts[q[1]], work.pts[q[2]], work.pts[q[3]]))
+    if (test == QuadTest::clear ? !work.good_quad(q[0], q[1], q[2], q[3])
+        : test == QuadTest::convex ? !strictly_convex(work.pts[q[0]], work.pts[q[1]], work.pts[q[2]], work.pts[q[3]])
+                                   : false)
       return false;
   for (const Quad& q : quads) work.quads.push_back(q);
   return true;
@@ -144,19 +149,19 @@ bool emit(WorkMesh& work, bool need_clearance, std::initializer_list<Quad> quads
 NodeId add_free(WorkMesh& work, const Point& p, double h) { return work.add_node(p, h, false, 4); }
 
 // Triangle with a midpoint on every side: three quads around the centroid.
-bool centroid_split(WorkMesh& work, bool need_clearance, const std::array<NodeId, 3>& v,
+bool centroid_split(WorkMesh& work, QuadTest test, const std::array<NodeId, 3>& v,
                     const std::array<NodeId, 3>& mid) {
   const Point& a = work.pts[v[0]];
   const Point& b = work.pts[v[1]];
   const Point& c = work.pts[v[2]];
   const double h = (work.spacing[v[0]] + work.spacing[v[1]] + work.spacing[v[2]]) / 3;
   const NodeId g = add_free(work, {(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3}, h);
-  return emit(work, need_clearance, {Quad{v[0], mid[0], g, mid[2]}, Quad{mid[0], v[1], mid[1], g}, Quad{mid[1], v[2], mid[2], g}});
+  return emit(work, test, {Quad{v[0], mid[0], g, mid[2]}, Quad{mid[0], v[1], mid[1], g}, Quad{mid[1], v[2], mid[2], g}});
 }
 
 // Triangle a, b, c with a midpoint m on side c-a only: a collar of four
 // trapezoids around an inner quad keeps a, b, c as they are.
-bool collar_split(WorkMesh& work, bool need_clearance, NodeId a, NodeId b, NodeId c, NodeId m) {
+bool collar_split(WorkMesh& work, QuadTest test, NodeId a, NodeId b, NodeId c, NodeId m) {
   const Point pa = work.pts[a], pb = work.pts[b], pc = work.pts[c], pm = work.pts[m];
   const Point g{(pa.x + pb.x + pc.x) / 3, (pa.y + pb.y + pc.y) / 3};
   const double h = (work.spacing[a] + work.spacing[b] + work.spacing[c]) / 6;
@@ -166,7 +171,7 @@ bool collar_split(WorkMesh& work, bool need_clearance, NodeId a, NodeId b, NodeI
     const NodeId ib = add_free(work, lerp(g, pb, t), h);
     const NodeId ic = add_free(work, lerp(g, pc, t), h);
     const NodeId im = add_free(work, lerp(g, pm, t + (1 - t) * 0.5), h);
-    if (emit(work, need_clearance, {Quad{a, b, ib, ia}, Quad{b, c, ic, ib}, Quad{c, m, im, ic}, Quad{m, a, ia, im},
+    if (emit(work, test, {Quad{a, b, ib, ia}, Quad{b, c, ic, ib}, Quad{c, m, im, ic}, Quad{m, a, ia, im},
                     Quad{ia, ib, ic, im}}))
       return true;
     work.pts.resize(mark_nodes);
@@ -181,7 +186,7 @@ bool collar_split(WorkMesh& work, bool need_clearance, NodeId a, NodeId b, NodeI
 // Turns a triangulation into quads. Triangles are listed so that each
 // diagonal first appears in the triangle that leads to a later one (ear
 // order, or fan order).
-bool triangles_to_quads(const std::vector<Triangle>& tris, int diagonals, WorkMesh& work, bool need_clearance) {
+bool triangles_to_quads(const std::vector<Triangle>& tris, int diagonals, WorkMesh& work, QuadTest test) {
   // Dual tree: each diagonal joins the two triangles that share it.
   std::vector<std::array<int, 2>> owners(diagonals, {-1, -1});
   for (int t = 0; t < static_cast<int>(tris.size()); ++t)
@@ -224,11 +229,11 @@ bool triangles_to_quads(const std::vector<Triangle>& tris, int diagonals, WorkMe
       }
     bool ok = false;
     if (two == 3) {
-      ok = centroid_split(work, need_clearance, tr.v, m);
+      ok = centroid_split(work, test, tr.v, m);
     } else if (two == 1) {
       const int k = m[0] >= 0 ? 0 : (m[1] >= 0 ? 1 : 2);  // side v[k]-v[k+1] has the midpoint
       // Rotate so the midpoint is on side c-a: a = v[k+1], b = v[k+2], c = v[k].
-      ok = collar_split(work, need_clearance, tr.v[(k + 1) % 3], tr.v[(k + 2) % 3], tr.v[k], m[k]);
+      ok = collar_split(work, test, tr.v[(k + 1) % 3], tr.v[(k + 2) % 3], tr.v[k], m[k]);
     }
     if (!ok) return false;
   }
@@ -378,12 +383,12 @@ bool quadrangulate_walk(const Walk& walk, WorkMesh& work, int cuts_left, int& at
   // First with quads clear of slivers, then (valid but tight) without.
   for (const bool need_clearance : {true, false}) {
     tris.clear();  // the first pass's ear triangles must not leak into the second
-    if (EarClipper(walk, work).run(tris, diagonals) && triangles_to_quads(tris, diagonals, work, need_clearance))
+    if (EarClipper(walk, work).run(tris, diagonals) && triangles_to_quads(tris, diagonals, work, need_clearance ? QuadTest::clear : QuadTest::convex))
       return true;
     roll_back(work, nodes, quads);
     if (walk.size() > 64) continue;
     for (int v = 0; v < static_cast<int>(walk.size()); ++v) {
-      if (fan_from(walk, work, v, tris, diagonals) && triangles_to_quads(tris, diagonals, work, need_clearance))
+      if (fan_from(walk, work, v, tris, diagonals) && triangles_to_quads(tris, diagonals, work, need_clearance ? QuadTest::clear : QuadTest::convex))
         return true;
       roll_back(work, nodes, quads);
     }
@@ -391,7 +396,7 @@ bool quadrangulate_walk(const Walk& walk, WorkMesh& work, int cuts_left, int& at
   // Last resort for small loops: the triangulation with the fattest flattest triangle.
   if (walk.size() <= 64)
     for (const bool need_clearance : {true, false}) {
-      if (FattestTriangulation(walk, work).run(tris, diagonals) && triangles_to_quads(tris, diagonals, work, need_clearance))
+      if (FattestTriangulation(walk, work).run(tris, diagonals) && triangles_to_quads(tris, diagonals, work, need_clearance ? QuadTest::clear : QuadTest::convex))
         return true;
       roll_back(work, nodes, quads);
     }
@@ -420,11 +425,44 @@ bool quadrangulate_walk(const Walk& walk, WorkMesh& work, int cuts_left, int& at
   return false;
 }
 
+// The last resort: a triangulation turned into quads as above, but with the
+// new nodes (diagonal midpoints, centroids, collars) placed by
+// free_node_placement where the exact and rounded corner tests hold, instead
+// of by formula. For loops so thin that the formula's points round to
+// folded quads (channels ~100 ulps high between nearly touching holes).
+bool quadrangulate_with_free_nodes(const Walk& walk, WorkMesh& work) {
+  if (walk.size() < 4 || walk.size() % 2 != 0) return false;
+  const std::size_t nodes = work.size(), quads = work.quads.size();
+  const int n = static_cast<int>(walk.size());
+  std::vector<Triangle> tris;
+  int diagonals = 0;
+  // With a positive rounded shoelace area for every quad first, then (for
+  // quads too small for it at their coordinates' magnitude) without.
+  for (const bool shoelace : {true, false}) {
+    auto attempt = [&](bool built) {
+      if (built && triangles_to_quads(tris, diagonals, work, QuadTest::none) &&
+          place_free_nodes(work, nodes, quads, shoelace))
+        return true;
+      roll_back(work, nodes, quads);
+      return false;
+    };
+    if (n <= 64 && attempt(FattestTriangulation(walk, work).run(tris, diagonals))) return true;
+    tris.clear();
+    if (attempt(EarClipper(walk, work).run(tris, diagonals))) return true;
+    if (n <= 64)
+      for (int v = 0; v < n; ++v)
+        if (attempt(fan_from(walk, work, v, tris, diagonals))) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 bool quadrangulate_by_triangles(const Walk& walk, WorkMesh& work) {
   int attempts = kCutAttempts;
-  return quadrangulate_walk(walk, work, kCutLevels, attempts);
+  bool ok = quadrangulate_walk(walk, work, kCutLevels, attempts);
+  if (!ok) ok = quadrangulate_with_free_nodes(walk, work);
+  return ok;
 }
 
 }  // namespace quadsplit::detail

@@ -16,7 +16,9 @@ namespace quadsplit::detail {
 /// it tries the 6-node patterns without the sliver clearance, quads from the
 /// walk's own nodes (direct_quadrangulation.hpp), then cuts the walk by a
 /// bare diagonal (no new node) into two walks done the same way (up to three
-/// levels of cuts, a bounded number of tries; loops of up to 40 nodes).
+/// levels of cuts, a bounded number of tries; loops of up to 40 nodes); and
+/// last a triangulation whose new nodes are placed by free_node_placement
+/// (where the exact corner tests hold) instead of by formula.
 /// These run only where everything before them failed, so meshes that the
 /// first passes can do never change. Appends nodes and quads to `work`;
 /// false (nothing appended) if it failed.
