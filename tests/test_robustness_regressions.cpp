@@ -8,7 +8,9 @@
 
 #include "core/work_mesh.hpp"
 #include "quadsplit/quadsplit.hpp"
+#include "geometry/convex_quad.hpp"
 #include "split/direct_quadrangulation.hpp"
+#include "split/free_node_placement.hpp"
 #include "split/triangle_fallback.hpp"
 #include "support/adversarial_domains.hpp"
 
@@ -74,6 +76,49 @@ TEST(Regression, TouchingHolesSlitMouthBySixNodePattern) {
 // cuts (two levels were not enough) before its pieces can be done.
 TEST(Regression, TouchingHolesChannelByThreeLevelsOfCuts) {
   expect_valid_mesh("touching_holes_353_three_cuts.poly");
+}
+
+// touching_holes seeds 37, 718 and 1649: channels between nearly touching
+// holes (seed 37: a 40-node loop 650 ulps high and 2.2e-2 long at y = 153,
+// a slit of 5e-11 opening into it) where every earlier resort failed; the
+// triangulation whose new nodes are placed by free_node_placement fits them.
+// Seed 37 also needs quads whose rounded shoelace area is not positive (too
+// small for the sum's rounding at y = 153), which check_mesh (exact) accepts.
+TEST(Regression, TouchingHolesChannelByFreeNodePlacement) {
+  expect_valid_mesh("touching_holes_37_free_nodes.poly");
+}
+
+TEST(Regression, TouchingHolesOffsetChannelsByFreeNodePlacement) {
+  expect_valid_mesh("touching_holes_718_free_nodes.poly");   // scale 4.8e3, offset 3.6e8
+  expect_valid_mesh("touching_holes_1649_free_nodes.poly");  // scale 2.9e5, offset 2.3e11
+}
+
+// free_node_placement: a 2 x 2 square of 8 fixed nodes and one free centre
+// node started at (1.5, 0.2), where quad (1,0) (2,0) (2,1) c turns the wrong
+// way at c; the node moves until all four quads are strictly convex. In a
+// patch where no position works (c would have to be on both sides of the
+// line x = 1) it fails and leaves the node where it was.
+TEST(Regression, FreeNodePlacementFixesOrRefuses) {
+  using quadsplit::detail::place_free_nodes;
+  using quadsplit::detail::strictly_convex;
+  quadsplit::detail::WorkMesh w;
+  const quadsplit::Point ring[] = {{0, 0}, {1, 0}, {2, 0}, {2, 1}, {2, 2}, {1, 2}, {0, 2}, {0, 1}};
+  for (const quadsplit::Point& p : ring) w.add_node(p, 1.0, true, 2);
+  const std::size_t first = w.size();
+  const quadsplit::detail::NodeId c = w.add_node({1.5, 0.2}, 1.0, false, 4);
+  w.quads = {{0, 1, c, 7}, {1, 2, 3, c}, {c, 3, 4, 5}, {7, c, 5, 6}};
+  ASSERT_FALSE(strictly_convex(w.pts[1], w.pts[2], w.pts[3], w.pts[c]));
+  ASSERT_TRUE(place_free_nodes(w, first, 0, true));
+  for (const auto& q : w.quads) EXPECT_TRUE(strictly_convex(w.pts[q[0]], w.pts[q[1]], w.pts[q[2]], w.pts[q[3]]));
+
+  quadsplit::detail::WorkMesh v;
+  const quadsplit::Point tri[] = {{0, 0}, {1, 0}, {2, 0}, {1, 1}};
+  for (const quadsplit::Point& p : tri) v.add_node(p, 1.0, true, 2);
+  const quadsplit::detail::NodeId d = v.add_node({1.2, 0.4}, 1.0, false, 4);
+  v.quads = {{0, 1, d, 3}, {1, 2, 3, d}};
+  EXPECT_FALSE(place_free_nodes(v, 4, 0, false));
+  EXPECT_EQ(v.pts[d].x, 1.2);
+  EXPECT_EQ(v.pts[d].y, 0.4);
 }
 
 // Quads straight from the loop's nodes: a 3 x 1 strip of 8 nodes gives its 3

@@ -10,7 +10,7 @@
 namespace quadsplit::detail {
 namespace {
 
-constexpr int kSweeps = 40;
+constexpr int kSweeps = 12;
 constexpr int kNudge = 3;  // ulps tried around a rounded centre in each direction
 
 // One corner test of the patch: orient2d(prev, cur, next) > 0.

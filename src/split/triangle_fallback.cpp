@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "geometry/convex_quad.hpp"
 #include "geometry/predicates.hpp"
@@ -279,7 +280,12 @@ bool fan_from(const Walk& walk, const WorkMesh& work, int v, std::vector<Triangl
 // Triangles come leaves first, as triangles_to_quads needs.
 class FattestTriangulation {
  public:
-  FattestTriangulation(const Walk& walk, const WorkMesh& work) : walk_(walk), work_(work), n_(static_cast<int>(walk.size())) {}
+  /// With `in_ulps`, a triangle whose smallest altitude is under kMinUlps
+  /// ulps (of its largest coordinate) counts as worse than any other, so
+  /// that the triangulation avoids triangles too flat for a node to fit in
+  /// (relative flatness alone does not see them at large coordinates).
+  FattestTriangulation(const Walk& walk, const WorkMesh& work, bool in_ulps = false)
+      : walk_(walk), work_(work), n_(static_cast<int>(walk.size())), in_ulps_(in_ulps) {}
 
   bool run(std::vector<Triangle>& tris, int& diagonals) {
     tris.clear();
@@ -288,7 +294,9 @@ class FattestTriangulation {
     std::vector<char> ok(static_cast<std::size_t>(n * n), 0);
     for (int i = 0; i < n; ++i)
       for (int j = i + 1; j < n; ++j) ok[i * n + j] = (j == i + 1 || (i == 0 && j == n - 1)) ? 1 : valid_diagonal(i, j);
-    best_.assign(static_cast<std::size_t>(n * n), -1.0);
+    // "No triangulation" (the plain measure also treats values <= 0 so).
+    const double none = in_ulps_ ? -INFINITY : -1.0;
+    best_.assign(static_cast<std::size_t>(n * n), none);
     apex_.assign(static_cast<std::size_t>(n * n), -1);
     for (int len = 2; len < n; ++len)
       for (int i = 0; i + len < n; ++i) {
@@ -297,7 +305,8 @@ class FattestTriangulation {
         for (int k = i + 1; k < j; ++k) {
           if (!ok[i * n + k] || !ok[k * n + j]) continue;
           const double left = k == i + 1 ? 1.0 : best_[i * n + k], right = k + 1 == j ? 1.0 : best_[k * n + j];
-          if (left < 0.0 || right < 0.0 || orient2d(at(i), at(k), at(j)) <= 0) continue;
+          const bool missing = in_ulps_ ? (left == none || right == none) : (left < 0.0 || right < 0.0);
+          if (missing || orient2d(at(i), at(k), at(j)) <= 0) continue;
           const double value = std::min({left, right, shape(i, k, j)});
           if (value > best_[i * n + j]) {
             best_[i * n + j] = value;
@@ -317,8 +326,15 @@ class FattestTriangulation {
     const Point &p = at(a), &q = at(b), &r = at(c);
     const double longest = std::max({std::hypot(q.x - p.x, q.y - p.y), std::hypot(r.x - q.x, r.y - q.y),
                                      std::hypot(p.x - r.x, p.y - r.y)});
-    return cross3(p, q, r) / (longest * longest);
+    const double flat = cross3(p, q, r) / (longest * longest);
+    if (!in_ulps_) return flat;
+    const double big = std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(q.x), std::fabs(q.y), std::fabs(r.x),
+                                 std::fabs(r.y), std::numeric_limits<double>::min()});
+    const double altitude = cross3(p, q, r) / longest / (std::nextafter(big, INFINITY) - big);
+    return altitude < kMinUlps ? altitude / kMinUlps - 1.0 : flat;
   }
+
+  static constexpr double kMinUlps = 16.0;
 
   bool valid_diagonal(int i, int j) const { return walk_diagonal_valid(walk_, work_, i, j); }
 
@@ -336,6 +352,7 @@ class FattestTriangulation {
   const Walk& walk_;
   const WorkMesh& work_;
   int n_;
+  bool in_ulps_;
   std::vector<double> best_;
   std::vector<int> apex_;
 };
@@ -446,6 +463,7 @@ bool quadrangulate_with_free_nodes(const Walk& walk, WorkMesh& work) {
       roll_back(work, nodes, quads);
       return false;
     };
+    if (n <= 64 && attempt(FattestTriangulation(walk, work, true).run(tris, diagonals))) return true;
     if (n <= 64 && attempt(FattestTriangulation(walk, work).run(tris, diagonals))) return true;
     tris.clear();
     if (attempt(EarClipper(walk, work).run(tris, diagonals))) return true;
