@@ -93,6 +93,14 @@ TEST(Regression, TouchingHolesOffsetChannelsByFreeNodePlacement) {
   expect_valid_mesh("touching_holes_1649_free_nodes.poly");  // scale 2.9e5, offset 2.3e11
 }
 
+// A needle spike from the side of a unit square whose base is 2 ulps wide:
+// only one quad can hold its tip, and that quad's fourth corner must lie in
+// the spike's cone beyond the base, inside the square (cut_off_spike).
+TEST(Regression, SubUlpNeedleSpikeMeshes) {
+  expect_valid_mesh("needle_spike_1ulp.poly");        // tip at (2, 0.5)
+  expect_valid_mesh("needle_spike_1ulp_short.poly");  // tip at (1.1, 0.5)
+}
+
 // free_node_placement: a 2 x 2 square of 8 fixed nodes and one free centre
 // node started at (1.5, 0.2), where quad (1,0) (2,0) (2,1) c turns the wrong
 // way at c; the node moves until all four quads are strictly convex. In a

@@ -474,12 +474,71 @@ bool quadrangulate_with_free_nodes(const Walk& walk, WorkMesh& work) {
   return false;
 }
 
+// A spike narrower than rounding can split (tip T between A and B, nodes
+// ~1 ulp apart): only one quad can hold T, and its fourth corner X must lie
+// in the spike's cone beyond the base A-B, where the cone is wider than an
+// ulp. Emits quad B, T, A, X for the first such double X inside the walk
+// (on the spike's axis, a fraction of the way from the base to the nearest
+// other walk edge, nudged by up to 4 ulps), and quadrangulates the walk with X in T's place (X is then a
+// reflex corner, not a spike). False (nothing appended) if none works.
+bool cut_off_spike(const Walk& walk, WorkMesh& work, int depth) {
+  const int n = static_cast<int>(walk.size());
+  if (depth > 2 || n < 4 || n > 64) return false;
+  auto at = [&](int i) -> const Point& { return work.pts[walk[((i % n) + n) % n]]; };
+  for (int i = 0; i < n; ++i) {
+    const Point &b = at(i - 1), &t = at(i), &a = at(i + 1);
+    if (orient2d(b, t, a) <= 0) continue;
+    const double ax = a.x - t.x, ay = a.y - t.y, bx = b.x - t.x, by = b.y - t.y;
+    const double la = std::hypot(ax, ay), lb = std::hypot(bx, by);
+    if (!(la > 0.0) || !(lb > 0.0) || std::fabs(ax * by - ay * bx) / (la * lb) > 1e-9) continue;  // not a spike
+    const double ux = ax / la + bx / lb, uy = ay / la + by / lb, lu = std::hypot(ux, uy);
+    // How far the walk goes on beyond the base: the nearest walk edge not at A, T or B.
+    double room = la;
+    for (int e = 0; e < n; ++e)
+      if (e != i && (e + 1) % n != i && e != (i + 1) % n && (e + 1) % n != (i + n - 1) % n)
+        room = std::min(room, distance_to_segment(a, at(e), at(e + 1)));
+    for (const double beyond : {0.5, 0.25, 0.75, 0.1, 0.9}) {
+      const double reach = 0.5 * (la + lb) + beyond * room;
+      const Point centre{t.x + ux / lu * reach, t.y + uy / lu * reach};
+      for (int k = 0; k < 81; ++k) {
+        Point x = centre;
+        for (int s = 0; s < std::abs(k % 9 - 4); ++s) x.x = std::nextafter(x.x, k % 9 < 4 ? -INFINITY : INFINITY);
+        for (int s = 0; s < std::abs(k / 9 - 4); ++s) x.y = std::nextafter(x.y, k / 9 < 4 ? -INFINITY : INFINITY);
+        if (orient2d(t, a, x) <= 0 || orient2d(a, x, b) <= 0 || orient2d(x, b, t) <= 0) continue;
+        // X strictly inside the walk: A-X and X-B cross no walk edge and start into the region.
+        if (!in_wedge(at(i), a, at(i + 2), x) || !in_wedge(at(i - 2), b, at(i), x)) continue;
+        bool clear = true;
+        for (int e = 0; e < n && clear; ++e) {
+          const Point &p = at(e), &q = at(e + 1);
+          const NodeId u = walk[e], w = walk[(e + 1) % n];
+          if (u != walk[(i + 1) % n] && w != walk[(i + 1) % n] && segments_intersect(a, x, p, q)) clear = false;
+          if (u != walk[(i + n - 1) % n] && w != walk[(i + n - 1) % n] && segments_intersect(b, x, p, q)) clear = false;
+        }
+        if (!clear) continue;
+        const std::size_t nodes = work.size(), quads = work.quads.size();
+        const NodeId xi = add_free(work, x, work.spacing[walk[i]]);
+        work.quads.push_back({walk[(i + n - 1) % n], walk[i], walk[(i + 1) % n], xi});
+        Walk rest = walk;
+        rest[i] = xi;
+        int attempts = kCutAttempts;
+        if (quadrangulate_walk(rest, work, kCutLevels, attempts) || quadrangulate_with_free_nodes(rest, work) ||
+            cut_off_spike(rest, work, depth + 1))
+          return true;
+        roll_back(work, nodes, quads);
+        break;  // the next reach
+      }
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 bool quadrangulate_by_triangles(const Walk& walk, WorkMesh& work) {
   int attempts = kCutAttempts;
   bool ok = quadrangulate_walk(walk, work, kCutLevels, attempts);
   if (!ok) ok = quadrangulate_with_free_nodes(walk, work);
+  if (!ok) ok = cut_off_spike(walk, work, 0);
   return ok;
 }
 
