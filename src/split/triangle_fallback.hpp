@@ -18,7 +18,9 @@ namespace quadsplit::detail {
 /// bare diagonal (no new node) into two walks done the same way (up to three
 /// levels of cuts, a bounded number of tries; loops of up to 40 nodes); and
 /// last a triangulation whose new nodes are placed by free_node_placement
-/// (where the exact corner tests hold) instead of by formula.
+/// (where the exact corner tests hold) instead of by formula; and for a
+/// spike too thin to split, the one quad its tip allows (fourth corner in
+/// the spike's cone beyond its base), then the rest of the walk.
 /// These run only where everything before them failed, so meshes that the
 /// first passes can do never change. Appends nodes and quads to `work`;
 /// false (nothing appended) if it failed.
