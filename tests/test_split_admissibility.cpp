@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "quadsplit/quadsplit.hpp"
@@ -84,10 +85,45 @@ TEST(SplitAdmissibility, SharpCornerNeedsOnlyAShareOfItsAngle) {
   EXPECT_FALSE(split_line_admissible(q, interior_angles(q), 0, 4, 1, angle_only));
 }
 
+TEST(SplitAdmissibility, NodeBetweenLongEdgesNeedsClearanceOfItsEdges) {
+  // The rectangle without the top nodes (3,2) and (1,2): its top middle node
+  // dips to (2,1.3) between two edges of length 2.1. The line from (4,1) to
+  // (0,1) (spacing 1) passes it at 0.3: more than a fifth of the spacing
+  // (what the rule asked before), but a thin strip as long as those edges.
+  std::vector<Point> p = {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}, {4, 1}, {4, 2}, {2, 1.3}, {0, 2}, {0, 1}};
+  EXPECT_FALSE(split_line_admissible(p, interior_angles(p), 5, 9, 3));
+  // At 0.6 below the top it keeps a fifth of its (reflex-scaled) edges.
+  p[7] = {2, 1.6};
+  EXPECT_TRUE(split_line_admissible(p, interior_angles(p), 5, 9, 3));
+  // The same node as a bump of the bottom side, below the line.
+  std::vector<Point> q = {{0, 0}, {2, 0.7}, {4, 0}, {4, 1}, {4, 2}, {3, 2}, {2, 2}, {1, 2}, {0, 2}, {0, 1}};
+  // Line (4,1)-(0,1) passes (2,0.7) at 0.3 < 0.2 x 2.1: refused.
+  EXPECT_FALSE(split_line_admissible(q, interior_angles(q), 3, 9, 3));
+  q[1] = {2, 0.4};  // 0.6 away, more than 0.2 x 2.04
+  EXPECT_TRUE(split_line_admissible(q, interior_angles(q), 3, 9, 3));
+}
+
 }  // namespace
 }  // namespace quadsplit::detail
 
 namespace {
+
+// Two inputs whose minimum scaled Jacobian had fallen from about 0.6 to
+// 0.31 and 0.43 (docs/paper.md): in two_holes a line passed the round
+// hole's rightmost node at 0.0057, a fifth of its node spacing but a
+// fourteenth of the hole's 0.08 edges; in the refined polygon a line passed
+// a leader's free end (interior angle 360 degrees) at 0.035.
+TEST(SplitAdmissibility, NoSliverStripAlongLongOrReflexNodes) {
+  const std::string examples = std::string(QUADSPLIT_TEST_DATA) + "/../../";
+  const quadsplit::Domain two_holes = quadsplit::read_domain(examples + "examples/two_holes.json", 0.0253);
+  const quadsplit::QuadMesh a = quadsplit::mesh(two_holes);
+  ASSERT_TRUE(quadsplit::check_mesh(a, two_holes).ok());
+  EXPECT_GT(quadsplit::summarize_quality(a).min_scaled_jacobian, 0.6);  // was 0.31
+  const quadsplit::Domain polygon = quadsplit::read_domain(examples + "bench/paper/refined_polygon.json");
+  const quadsplit::QuadMesh b = quadsplit::mesh(polygon);
+  ASSERT_TRUE(quadsplit::check_mesh(b, polygon).ok());
+  EXPECT_GT(quadsplit::summarize_quality(b).min_scaled_jacobian, 0.6);  // was 0.43
+}
 
 // Unit square with 18 edges a side and two hexagonal holes, coordinates
 // rounded to four decimals (the double_hex domain of J. Borggaard as

@@ -9,6 +9,9 @@ namespace quadsplit::detail {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+// The local size of a node that a line passes is at most this many of the
+// line's node spacings (Admissibility::node_clearance).
+constexpr double kMaxLocalSpacings = 3.0;
 
 double dist(const Point& u, const Point& v) { return std::hypot(u.x - v.x, u.y - v.y); }
 
@@ -43,7 +46,8 @@ bool split_line_admissible(std::span<const Point> p, std::span<const double> the
   const Point& pb = p[b];
   if (!end_angles_ok(p, theta, a, pb, rule) || !end_angles_ok(p, theta, b, pa, rule)) return false;
   const double spacing = dist(pa, pb) / (m + 1);
-  const double reach = rule.node_clearance * spacing;  // no threshold is larger
+  const double cap = kMaxLocalSpacings * spacing;
+  const double reach = rule.node_clearance * cap;  // no threshold is larger
   const double x0 = std::min(pa.x, pb.x) - reach, x1 = std::max(pa.x, pb.x) + reach;
   const double y0 = std::min(pa.y, pb.y) - reach, y1 = std::max(pa.y, pb.y) + reach;
   auto neighbour = [&](int k, int e) { return k == e || k == (e + 1) % n || k == (e + n - 1) % n; };
@@ -52,7 +56,14 @@ bool split_line_admissible(std::span<const Point> p, std::span<const double> the
     if (q.x < x0 || q.x > x1 || q.y < y0 || q.y > y1) continue;
     if (neighbour(k, a) || neighbour(k, b)) continue;
     if ((q.x == pa.x && q.y == pa.y) || (q.x == pb.x && q.y == pb.y)) continue;  // another visit of an end
-    const double local = std::min({dist(q, p[(k + 1) % n]), dist(q, p[(k + n - 1) % n]), spacing});
+    // The node's shorter loop edge, times theta / pi if it is reflex, up to
+    // kMaxLocalSpacings line spacings: a node between long edges (a coarse
+    // hole next to a finer mesh) that the line passes closely leaves a
+    // strip as thin as the gap but as long as those edges, which the
+    // recursion fills with slivers; a reflex node (a leader's free end, a
+    // vertex of a convex hole) needs room for its own quads towards the line.
+    const double edges = std::min(dist(q, p[(k + 1) % n]), dist(q, p[(k + n - 1) % n]));
+    const double local = std::min(edges * std::max(1.0, theta[k] / kPi), cap);
     if (distance_to_segment(q, pa, pb) < rule.node_clearance * local) return false;
   }
   return true;

@@ -14,9 +14,13 @@ namespace quadsplit::detail {
 /// Thresholds of split_line_admissible.
 struct Admissibility {
   /// A node of the loop other than the ends and their neighbours must be at
-  /// least this fraction of the local size away from the line (local size:
-  /// the shorter of the node's two loop edges and the line's own node
-  /// spacing, length / (m + 1)).
+  /// least this fraction of its local size away from the line (local size:
+  /// the shorter of the node's two loop edges, times theta / pi where its
+  /// interior angle theta is reflex, at most 3 x the line's node spacing
+  /// length / (m + 1)). Capped at the spacing itself, as the rule was
+  /// first, it let a line pass a hole node between edges three times the
+  /// spacing at a fifth of the spacing: a strip as long as those edges and
+  /// a fourteenth as thick, filled with slivers.
   double node_clearance = 0.2;
   /// Both angles between the line and the loop edges at each end must be at
   /// least min(end_angle, end_angle_share * interior angle) (radians).
