@@ -103,6 +103,27 @@ TEST(SplitAdmissibility, NodeBetweenLongEdgesNeedsClearanceOfItsEdges) {
   EXPECT_TRUE(split_line_admissible(q, interior_angles(q), 3, 9, 3));
 }
 
+TEST(SplitAdmissibility, LineAlongASideCutsNoStrip) {
+  // A 6 x 2 rectangle with unit nodes and a node a quarter up each short
+  // side: the line between those two (spacing 1) runs along the bottom at
+  // 0.25, more than the single-node clearance (0.2 x 1) from each bottom
+  // node, but a strip a quarter as thick as its edges (the row of slivers
+  // along a straight side of gmsh_stator's teeth).
+  std::vector<Point> p = {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}, {5, 0}, {6, 0}, {6, 0.25}, {6, 1},
+                          {6, 2}, {5, 2}, {4, 2}, {3, 2}, {2, 2}, {1, 2}, {0, 2}, {0, 1}, {0, 0.25}};
+  EXPECT_FALSE(split_line_admissible(p, interior_angles(p), 7, 17, 5));
+  const Admissibility nodes_only{.strip_clearance = 0.0};
+  EXPECT_TRUE(split_line_admissible(p, interior_angles(p), 7, 17, 5, nodes_only));
+  // Only one bottom node that close (its neighbours 0.35 from the line, the
+  // next ones 0.75): a bump, not a strip.
+  for (int k : {2, 4}) p[k].y = -0.1;
+  for (int k : {1, 5}) p[k].y = -0.5;
+  const Admissibility strip{.node_clearance = 0.1, .strip_clearance = 0.3};
+  EXPECT_TRUE(split_line_admissible(p, interior_angles(p), 7, 17, 5, strip));
+  p[2].y = 0.0;  // a second node at 0.25, next to the first
+  EXPECT_FALSE(split_line_admissible(p, interior_angles(p), 7, 17, 5, strip));
+}
+
 }  // namespace
 }  // namespace quadsplit::detail
 

@@ -47,10 +47,11 @@ bool split_line_admissible(std::span<const Point> p, std::span<const double> the
   if (!end_angles_ok(p, theta, a, pb, rule) || !end_angles_ok(p, theta, b, pa, rule)) return false;
   const double spacing = dist(pa, pb) / (m + 1);
   const double cap = kMaxLocalSpacings * spacing;
-  const double reach = rule.node_clearance * cap;  // no threshold is larger
+  const double reach = std::max(rule.node_clearance, rule.strip_clearance) * cap;  // no threshold is larger
   const double x0 = std::min(pa.x, pb.x) - reach, x1 = std::max(pa.x, pb.x) + reach;
   const double y0 = std::min(pa.y, pb.y) - reach, y1 = std::max(pa.y, pb.y) + reach;
   auto neighbour = [&](int k, int e) { return k == e || k == (e + 1) % n || k == (e + n - 1) % n; };
+  int first_near = -1, last_near = -2;
   for (int k = 0; k < n; ++k) {
     const Point& q = p[k];
     if (q.x < x0 || q.x > x1 || q.y < y0 || q.y > y1) continue;
@@ -64,7 +65,16 @@ bool split_line_admissible(std::span<const Point> p, std::span<const double> the
     // vertex of a convex hole) needs room for its own quads towards the line.
     const double edges = std::min(dist(q, p[(k + 1) % n]), dist(q, p[(k + n - 1) % n]));
     const double local = std::min(edges * std::max(1.0, theta[k] / kPi), cap);
-    if (distance_to_segment(q, pa, pb) < rule.node_clearance * local) return false;
+    const double d = distance_to_segment(q, pa, pb);
+    if (d < rule.node_clearance * local) return false;
+    // Two consecutive nodes both closer than strip_clearance: the line runs
+    // along the edge between them, cutting a strip thinner than the edge.
+    if (d < rule.strip_clearance * local) {
+      if (last_near == k - 1) return false;
+      if (k == n - 1 && first_near == 0) return false;
+      if (first_near < 0) first_near = k;
+      last_near = k;
+    }
   }
   return true;
 }

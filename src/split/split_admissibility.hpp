@@ -26,15 +26,20 @@ struct Admissibility {
   /// least min(end_angle, end_angle_share * interior angle) (radians).
   double end_angle = 10.0 * 3.14159265358979323846 / 180.0;
   double end_angle_share = 1.0 / 3.0;
+  /// No two consecutive loop nodes (ends and their neighbours excepted) may
+  /// both be closer to the line than this fraction of their local sizes: the
+  /// line would run along the edge between them, cutting a strip thinner
+  /// than a third of the edge (a row of slivers along a straight side).
+  double strip_clearance = 0.3;
 };
 
 /// What the search's last pass (before the triangle fallback) still asks:
 /// no line closer to a node than a twentieth of the local size, none within
-/// 3 degrees (or a sixth of the corner) of a boundary edge.
-inline constexpr Admissibility kLastResortAdmissibility{0.05, 3.0 * 3.14159265358979323846 / 180.0, 1.0 / 6.0};
+/// 3 degrees (or a sixth of the corner) of a boundary edge, no strip rule.
+inline constexpr Admissibility kLastResortAdmissibility{0.05, 3.0 * 3.14159265358979323846 / 180.0, 1.0 / 6.0, 0.0};
 
 /// Accepts every line (what the search did before the rule).
-inline constexpr Admissibility kNoAdmissibility{0.0, 0.0, 0.0};
+inline constexpr Admissibility kNoAdmissibility{0.0, 0.0, 0.0, 0.0};
 
 /// p: the loop's points in walk order (counter-clockwise around the region),
 /// theta: its interior angles in (0, 2pi]. a < b: the line's end
