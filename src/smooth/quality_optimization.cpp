@@ -32,7 +32,8 @@ OptimizeStats optimize_worst_quality(WorkMesh& work, const NodeRings& rings, int
   const std::size_t nq = work.quads.size();
   const std::size_t max_chunks = chunk_count(std::size_t{1} << 40, threads, 1);
   struct Scratch {
-    std::vector<double> trial, best_trial;
+    std::vector<double> trial, best_trial, d2;
+    std::vector<RingCorner> corners;
     std::vector<NodeId> found;  // candidates found in this range of quads
     std::size_t moves = 0;
   };
@@ -40,6 +41,8 @@ OptimizeStats optimize_worst_quality(WorkMesh& work, const NodeRings& rings, int
   for (Scratch& sc : scratch) {
     sc.trial.resize(static_cast<std::size_t>(rings.max_ring));
     sc.best_trial.resize(sc.trial.size());
+    sc.d2.resize(sc.trial.size());
+    sc.corners.resize(sc.trial.size());
   }
   std::vector<int> mark(work.size(), -1);  // sweep that made the node a candidate
   std::vector<NodeId> candidates, by_colour;
@@ -53,10 +56,14 @@ OptimizeStats optimize_worst_quality(WorkMesh& work, const NodeRings& rings, int
     const double cached = cached_ring_quality(rings, sj, v);
     if (cached < 0.0 || cached >= target) return;
     const Point start = work.pts[v];
-    double best = ring_moving_quality(work, rings, v, start, sc.best_trial.data());
+    const std::int32_t ring = rings.end(v) - rings.begin(v);
+    RingCorner* corners = sc.corners.data();
+    double* d2 = sc.d2.data();
+    ring_corners(work, rings, v, corners);
+    const double h2 = ring_edges2(corners, ring, start, d2);
+    double best = ring_quality_at<true>(work, rings, v, corners, d2, start, sc.best_trial.data(), -INFINITY);
     if (best < 0.0) return;
     Point best_pos = start;
-    const double h2 = shortest_edge2(work, rings, v, start);
     const double h = std::sqrt(h2);
     // The mean at the node's first search: a floor that moved with the
     // edges would let them shrink by the fraction again at every sweep.
@@ -70,8 +77,8 @@ OptimizeStats optimize_worst_quality(WorkMesh& work, const NodeRings& rings, int
         const Point centre = best_pos;
         for (const auto& d : kDirs) {
           const Point p{centre.x + step * d[0], centre.y + step * d[1]};
-          if (shortest_edge2(work, rings, v, p) < floor2) continue;
-          const double q = ring_moving_quality(work, rings, v, p, sc.trial.data(), best + 1e-9);
+          if (ring_edges2(corners, ring, p, d2) < floor2) continue;
+          const double q = ring_quality_at<true>(work, rings, v, corners, d2, p, sc.trial.data(), best + 1e-9);
           if (q > best + 1e-9) {
             best = q;
             best_pos = p;

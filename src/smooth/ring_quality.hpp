@@ -104,6 +104,95 @@ inline double ring_moving_quality(const WorkMesh& work, const NodeRings& rings, 
   return worst;
 }
 
+/// The parts of v's quads that do not move with v, per slot i of quad
+/// (v, a, o, n): a = nbr[i], o = opp[i], n = nbr[i+1]. With them a trial
+/// position costs one square root per edge at v (each is shared by two
+/// quads) instead of four per quad; the values are bit for bit those of
+/// checked_quad_quality (the same operations on the same operands).
+struct RingCorner {
+  double ax, ay;    ///< a
+  double e1x, e1y;  ///< o - a
+  double e2x, e2y;  ///< n - o
+  double l1, l2;    ///< |o - a|, |n - o|
+  double co;        ///< corner sine at o
+};
+
+inline void ring_corners(const WorkMesh& work, const NodeRings& rings, NodeId v, RingCorner* c) {
+  const std::int32_t b = rings.begin(v), e = rings.end(v);
+  for (std::int32_t i = b; i < e; ++i) {
+    const Point& a = work.pts[rings.slots[i].nbr];
+    const Point& o = work.pts[rings.slots[i].opp];
+    const Point& n = work.pts[rings.slots[i + 1 < e ? i + 1 : b].nbr];
+    RingCorner& r = c[i - b];
+    r.ax = a.x, r.ay = a.y;
+    r.e1x = o.x - a.x, r.e1y = o.y - a.y;
+    r.e2x = n.x - o.x, r.e2y = n.y - o.y;
+    r.l1 = std::sqrt(r.e1x * r.e1x + r.e1y * r.e1y);
+    r.l2 = std::sqrt(r.e2x * r.e2x + r.e2y * r.e2y);
+    r.co = (r.e1x * r.e2y - r.e1y * r.e2x) / (r.l1 * r.l2);
+  }
+}
+
+/// Squared lengths of the k edges at v with v at p into d2; returns the
+/// smallest (= shortest_edge2).
+inline double ring_edges2(const RingCorner* c, std::int32_t k, const Point& p, double* d2) {
+  double m = INFINITY;
+  for (std::int32_t i = 0; i < k; ++i) {
+    const double dx = c[i].ax - p.x, dy = c[i].ay - p.y;
+    d2[i] = dx * dx + dy * dy;
+    m = std::min(m, d2[i]);
+  }
+  return m;
+}
+
+/// ring_quality (Moving = false, bound = at_least) or ring_moving_quality
+/// (Moving = true, bound = at_most) from ring_corners and ring_edges2 at p:
+/// the same values and the same early exits.
+template <bool Moving>
+inline double ring_quality_at(const WorkMesh& work, const NodeRings& rings, NodeId v, const RingCorner* c,
+                              const double* d2, const Point& p, double* out, double bound) {
+  const std::int32_t b = rings.begin(v), k = rings.end(v) - b;
+  double worst = 2.0;
+  const double l_first = std::sqrt(d2[0]);
+  double l0 = l_first;
+  for (std::int32_t i = 0; i < k; ++i) {
+    const RingCorner& r = c[i];
+    const std::int32_t j = i + 1 < k ? i + 1 : 0;
+    const RingCorner& rn = c[j];
+    const double l3 = j == 0 ? l_first : std::sqrt(d2[j]);
+    const double e0x = r.ax - p.x, e0y = r.ay - p.y;    // p -> a
+    const double e3x = p.x - rn.ax, e3y = p.y - rn.ay;  // n -> p
+    const double cp = (e3x * e0y - e3y * e0x) / (l3 * l0);
+    const double ca = (e0x * r.e1y - e0y * r.e1x) / (l0 * r.l1);
+    const double cb = (r.e2x * e3y - r.e2y * e3x) / (r.l2 * l3);
+    const double pab = std::min(cp, std::min(ca, cb));
+    const double q = std::min(pab, r.co);
+    bool ok = true;
+    if (!(q > 1e-10) || !(0.99 * std::min(std::min(l0, r.l1), std::min(r.l2, l3)) * q > work.clearance)) {
+      // The rare exact tests, on the points themselves.
+      const Point a{r.ax, r.ay}, n{rn.ax, rn.ay};
+      const Point& o = work.pts[rings.slots[b + i].opp];
+      if (!(q > 1e-10) && !strictly_convex(p, a, o, n)) ok = false;
+      else if (!(q > 0.0)) ok = false;
+      else if (!(0.99 * std::min(std::min(l0, r.l1), std::min(r.l2, l3)) * q > work.clearance) &&
+               !(quad_clearance(p, a, o, n) > work.clearance))
+        ok = false;
+    }
+    if (!ok) return -1.0;
+    if constexpr (Moving) {
+      out[i] = q;
+      worst = std::min(worst, pab);
+      if (worst <= bound) return worst;
+    } else {
+      if (q < bound) return q;
+      out[i] = q;
+      worst = std::min(worst, q);
+    }
+    l0 = l3;
+  }
+  return worst;
+}
+
 /// Squared length of the shortest edge at v with v at p.
 inline double shortest_edge2(const WorkMesh& work, const NodeRings& rings, NodeId v, const Point& p) {
   double m = INFINITY;

@@ -93,11 +93,16 @@ SmoothStats smoothing_sweeps(WorkMesh& work, const NodeRings& rings, const Sweep
   const double tol2 = o.tolerance * o.tolerance;
   const std::size_t max_chunks = chunk_count(std::size_t{1} << 40, o.threads, 1);
   struct Scratch {
-    std::vector<double> trial;
+    std::vector<double> trial, d2;
+    std::vector<RingCorner> corners;
     std::size_t moves = 0, refused = 0;
   };
   std::vector<Scratch> scratch(max_chunks);
-  for (Scratch& sc : scratch) sc.trial.resize(static_cast<std::size_t>(rings.max_ring));
+  for (Scratch& sc : scratch) {
+    sc.trial.resize(static_cast<std::size_t>(rings.max_ring));
+    sc.d2.resize(sc.trial.size());
+    sc.corners.resize(sc.trial.size());
+  }
   // Moves node v (if its target is far enough and the guard allows): it
   // reads its ring's points and cache entries and writes only its own point
   // and its quads' entries, so the nodes of one colour can move at once.
@@ -113,12 +118,16 @@ SmoothStats smoothing_sweeps(WorkMesh& work, const NodeRings& rings, const Sweep
     const double before = o.quality_guard ? cached_ring_quality(rings, sj, v) : 0.0;
     // core/edge_floor.hpp: edges at v may shrink to a fraction of their mean only.
     const double keep = kMinEdgeFraction * mean_edge(work, rings, v);
-    const double floor2 = std::min(shortest_edge2(work, rings, v, old), keep * keep);
+    const std::int32_t ring = e - b;
+    RingCorner* corners = sc.corners.data();
+    double* d2 = sc.d2.data();
+    ring_corners(work, rings, v, corners);
+    const double floor2 = std::min(ring_edges2(corners, ring, old, d2), keep * keep);
     for (int attempt = 0; attempt < 3; ++attempt, dx *= 0.5, dy *= 0.5) {
       const Point p{old.x + dx, old.y + dy};
-      if (shortest_edge2(work, rings, v, p) < floor2) continue;
-      const double after =
-          ring_quality(work, rings, v, p, sc.trial.data(), o.quality_guard ? std::min(before, floor) : -INFINITY);
+      if (ring_edges2(corners, ring, p, d2) < floor2) continue;
+      const double after = ring_quality_at<false>(work, rings, v, corners, d2, p, sc.trial.data(),
+                                                  o.quality_guard ? std::min(before, floor) : -INFINITY);
       if (after < 0.0) continue;
       if (o.quality_guard && !(after >= std::min(before, floor))) continue;
       work.pts[v] = p;
