@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "cleanup/irregular_count.hpp"
@@ -45,18 +46,61 @@ class Cleanup {
 
   CleanupStats run(int passes) {
     CleanupStats stats;
+    const std::size_t nq = t_.work.quads.size();
+    const auto nv = static_cast<NodeId>(t_.work.size());
+    // A pass after the first tries a candidate again only if a move was
+    // accepted near it since its last try (else it would fail the same way):
+    // each try reads the state within two quads of its nodes, each move
+    // writes within one quad of its hexagon (or collapsed quad), and an
+    // accepted move stamps every node within kDirtyRadius quads of that.
+    // Skipping only what would fail again, the result is that of full passes.
+    stamp_.assign(static_cast<std::size_t>(nv), 0);
+    std::vector<std::uint32_t> tried_collapse(2 * nq, 0), tried_remove(static_cast<std::size_t>(nv), 0),
+        tried_swap(4 * nq, 0);
+    auto stale = [&](std::uint32_t tried, const Quad& q) {
+      return stamp_[q[0]] > tried || stamp_[q[1]] > tried || stamp_[q[2]] > tried || stamp_[q[3]] > tried;
+    };
     for (int p = 0; p < passes; ++p) {
       std::size_t changed = 0;
-      const std::size_t nq = t_.work.quads.size();
       for (std::size_t q = 0; q < nq; ++q)
-        for (int k = 0; k < 2; ++k)
-          if (!t_.dead[q] && try_collapse(static_cast<std::int32_t>(q), k)) ++stats.collapses, ++changed;
-      const auto nv = static_cast<NodeId>(t_.work.size());
-      for (NodeId v = 0; v < nv; ++v)
-        if (t_.free[v] && t_.valence[v] == 3 && t_.corner[v] >= 0 && try_remove3(v)) ++stats.removals, ++changed;
+        for (int k = 0; k < 2; ++k) {
+          if (t_.dead[q]) continue;
+          const Quad before = t_.work.quads[q];
+          std::uint32_t& tried = tried_collapse[2 * q + static_cast<std::size_t>(k)];
+          if (p > 0 && !stale(tried, before)) continue;
+          tried = clock_;
+          if (try_collapse(static_cast<std::int32_t>(q), k)) {
+            ++stats.collapses, ++changed;
+            touched(before.data(), 4);
+          }
+        }
+      for (NodeId v = 0; v < nv; ++v) {
+        std::uint32_t& tried = tried_remove[static_cast<std::size_t>(v)];
+        if (p > 0 && !(stamp_[v] > tried)) continue;
+        tried = clock_;
+        if (!(t_.free[v] && t_.valence[v] == 3 && t_.corner[v] >= 0)) continue;
+        NodeId ring[7];
+        int n = 0;
+        ring[n++] = v;
+        if (t_.star(v, star_) && star_.size() == 3)
+          for (std::int32_t h : star_) ring[n++] = t_.to(h), ring[n++] = t_.to(QuadTopology::next(h));
+        if (try_remove3(v)) {
+          ++stats.removals, ++changed;
+          touched(ring, n);
+        }
+      }
       for (std::size_t h = 0; h < 4 * nq; ++h) {
         const auto hh = static_cast<std::int32_t>(h);
-        if (!t_.dead[h >> 2] && t_.twin[h] > hh && try_swap(hh)) ++stats.swaps, ++changed;
+        if (t_.dead[h >> 2] || !(t_.twin[h] > hh)) continue;
+        const Quad q1 = t_.work.quads[h >> 2], q2 = t_.work.quads[static_cast<std::size_t>(t_.twin[h] >> 2)];
+        std::uint32_t& tried = tried_swap[h];
+        if (p > 0 && !stale(tried, q1) && !stale(tried, q2)) continue;
+        tried = clock_;
+        if (try_swap(hh)) {
+          ++stats.swaps, ++changed;
+          const NodeId hex[8] = {q1[0], q1[1], q1[2], q1[3], q2[0], q2[1], q2[2], q2[3]};
+          touched(hex, 8);
+        }
       }
       ++stats.passes;
       if (changed == 0) break;
@@ -81,6 +125,37 @@ class Cleanup {
            (high > 0 && valence > high ? kHighValenceStep * (valence - high) : 0);
   }
   std::vector<std::int32_t> star_, star2_, around_, polish_quads_;
+  // Accepted moves so far, and per node the count when one was accepted near it.
+  static constexpr int kDirtyRadius = 3;
+  std::uint32_t clock_ = 0;
+  std::vector<std::uint32_t> stamp_, reach_;
+  std::vector<NodeId> frontier_, next_frontier_;
+  std::vector<std::int32_t> fan_;
+
+  // An accepted move around `seeds` (the nodes of its quads before the
+  // move): stamps the nodes within kDirtyRadius quads of them.
+  void touched(const NodeId* seeds, int n) {
+    ++clock_;
+    if (reach_.size() != stamp_.size()) reach_.assign(stamp_.size(), 0);
+    frontier_.clear();
+    for (int i = 0; i < n; ++i)
+      if (reach_[seeds[i]] != clock_) reach_[seeds[i]] = clock_, frontier_.push_back(seeds[i]);
+    for (NodeId v : frontier_) stamp_[v] = clock_;
+    for (int r = 0; r < kDirtyRadius; ++r) {
+      next_frontier_.clear();
+      for (NodeId v : frontier_) {
+        t_.fan(v, fan_);
+        for (std::int32_t h : fan_)
+          for (NodeId u : t_.work.quads[h >> 2])
+            if (reach_[u] != clock_) {
+              reach_[u] = clock_;
+              stamp_[u] = clock_;
+              next_frontier_.push_back(u);
+            }
+      }
+      frontier_.swap(next_frontier_);
+    }
+  }
 
   double quality(const Quad& q) const {
     const auto& p = t_.work.pts;
