@@ -2,7 +2,10 @@
 
 #include "quadsplit/mesh.hpp"
 
+#include <atomic>
 #include <chrono>
+#include <climits>
+#include <cstdint>
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -15,6 +18,7 @@
 #include "quadsplit/check.hpp"
 #include "quadsplit/errors.hpp"
 #include "smooth/quality_stages.hpp"
+#include "smooth/parallel_ranges.hpp"
 #include "split/recursive_split.hpp"
 
 namespace quadsplit {
@@ -37,21 +41,71 @@ void check_options(const MeshOptions& o) {
     throw InputError("angle ramp must satisfy 0 <= ramp_start < ramp_end <= 360 degrees", "options.weights");
 }
 
-// The public result, with nodes no quad uses dropped.
-QuadMesh to_quad_mesh(const detail::WorkMesh& work, const detail::PreparedDomain& prep, const Domain& domain) {
+// The public result, with nodes no quad uses dropped: nodes are numbered in
+// the order of their first use by the quads. A large mesh is renumbered on
+// `threads` threads (0 = every core): the first use of each node (atomic
+// minimum of its corner positions), then per range of corners a count of
+// first uses, a prefix sum and the ids; the same numbering for every count.
+QuadMesh to_quad_mesh(const detail::WorkMesh& work, const detail::PreparedDomain& prep, const Domain& domain,
+                      int threads) {
   std::vector<std::int32_t> remap(work.size(), -1);
   QuadMesh out;
-  out.quads.reserve(work.quads.size());
-  for (const detail::Quad& q : work.quads) {
-    std::array<std::int32_t, 4> r{};
-    for (int i = 0; i < 4; ++i) {
-      if (remap[q[i]] < 0) {
-        remap[q[i]] = static_cast<std::int32_t>(out.nodes.size());
-        out.nodes.push_back(work.pts[q[i]]);
+  const std::size_t nq = work.quads.size();
+  constexpr std::size_t kQuadsPerThread = 100000;  // below this a thread costs more than it saves
+  const std::size_t chunks = detail::chunk_count(nq, threads, kQuadsPerThread);
+  if (chunks <= 1 || 4 * nq >= static_cast<std::size_t>(INT32_MAX)) {
+    out.quads.reserve(nq);
+    for (const detail::Quad& q : work.quads) {
+      std::array<std::int32_t, 4> r{};
+      for (int i = 0; i < 4; ++i) {
+        if (remap[q[i]] < 0) {
+          remap[q[i]] = static_cast<std::int32_t>(out.nodes.size());
+          out.nodes.push_back(work.pts[q[i]]);
+        }
+        r[i] = remap[q[i]];
       }
-      r[i] = remap[q[i]];
+      out.quads.push_back(r);
     }
-    out.quads.push_back(r);
+  } else {
+    std::vector<std::int32_t>& first = remap;  // first corner position using the node, INT32_MAX if none
+    std::fill(first.begin(), first.end(), INT32_MAX);
+    detail::for_chunks(nq, chunks, [&](std::size_t b, std::size_t e, std::size_t) {
+      for (std::size_t k = b; k < e; ++k)
+        for (int i = 0; i < 4; ++i) {
+          const auto pos = static_cast<std::int32_t>(4 * k + static_cast<std::size_t>(i));
+          std::atomic_ref<std::int32_t> f(first[work.quads[k][i]]);
+          std::int32_t cur = f.load(std::memory_order_relaxed);
+          while (pos < cur && !f.compare_exchange_weak(cur, pos, std::memory_order_relaxed)) {
+          }
+        }
+    });
+    std::vector<std::size_t> count(chunks + 1, 0);
+    detail::for_chunks(nq, chunks, [&](std::size_t b, std::size_t e, std::size_t c) {
+      std::size_t n = 0;
+      for (std::size_t k = b; k < e; ++k)
+        for (int i = 0; i < 4; ++i) n += first[work.quads[k][i]] == static_cast<std::int32_t>(4 * k + static_cast<std::size_t>(i));
+      count[c + 1] = n;
+    });
+    for (std::size_t c = 0; c < chunks; ++c) count[c + 1] += count[c];
+    out.nodes.resize(count[chunks]);
+    out.quads.resize(nq);
+    // Each node's id, written by the range holding its first use; read below only after all are written.
+    std::vector<std::int32_t> id(work.size(), -1);
+    detail::for_chunks(nq, chunks, [&](std::size_t b, std::size_t e, std::size_t c) {
+      auto next = static_cast<std::int32_t>(count[c]);
+      for (std::size_t k = b; k < e; ++k)
+        for (int i = 0; i < 4; ++i) {
+          const detail::NodeId v = work.quads[k][i];
+          if (first[v] != static_cast<std::int32_t>(4 * k + static_cast<std::size_t>(i))) continue;
+          id[v] = next;
+          out.nodes[static_cast<std::size_t>(next++)] = work.pts[v];
+        }
+    });
+    detail::for_chunks(nq, chunks, [&](std::size_t b, std::size_t e, std::size_t) {
+      for (std::size_t k = b; k < e; ++k)
+        for (int i = 0; i < 4; ++i) out.quads[k][i] = id[work.quads[k][i]];
+    });
+    remap = std::move(id);
   }
   auto map_edges = [&](const std::vector<TaggedEdge>& in, std::vector<TaggedEdge>& dst) {
     dst.reserve(in.size());
@@ -92,7 +146,7 @@ QuadMesh mesh_scaled(const Domain& domain, const MeshOptions& options) {
   const double mesh_s = seconds_since(t0);
   const auto t1 = Clock::now();
   std::vector<StageReport> stages = detail::improve_quality_best_of(work, options);
-  QuadMesh out = to_quad_mesh(work, prep, domain);
+  QuadMesh out = to_quad_mesh(work, prep, domain, options.threads);
   out.stages = std::move(stages);
   out.times.mesh = mesh_s;
   out.times.smooth = seconds_since(t1);

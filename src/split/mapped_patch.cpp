@@ -7,6 +7,7 @@
 
 #include "geometry/convex_quad.hpp"
 #include "geometry/predicates.hpp"
+#include "smooth/parallel_ranges.hpp"
 
 namespace quadsplit::detail {
 namespace {
@@ -104,6 +105,9 @@ struct GridScratch {
 };
 constexpr std::size_t kKeptGridPoints = std::size_t{1} << 16;
 
+// Below this many grid rows x columns a thread costs more than it saves.
+constexpr std::size_t kGridPointsPerThread = 100000;
+
 struct ReleaseIfLarge {
   GridScratch& s;
   ~ReleaseIfLarge() {
@@ -139,7 +143,7 @@ std::optional<RectangleSides> detect_rectangle(const Walk& walk, const WorkMesh&
   return r;
 }
 
-bool fill_mapped_patch(const Walk& walk, WorkMesh& work) {
+bool fill_mapped_patch(const Walk& walk, WorkMesh& work, int threads) {
   const std::optional<RectangleSides> sides = detect_rectangle(walk, work);
   if (!sides) return false;
   const int n = static_cast<int>(walk.size());
@@ -163,7 +167,9 @@ bool fill_mapped_patch(const Walk& walk, WorkMesh& work) {
   }
   if (!work.size_sources.empty() && source_finer_inside(work, lo, hi, hmin)) return false;
 
-  static thread_local std::vector<double> fb, ft, fl, fr;
+  // (References: the grid's threads must see this thread's arrays, not their own thread_local ones.)
+  static thread_local std::vector<double> fb_local, ft_local, fl_local, fr_local;
+  std::vector<double>&fb = fb_local, &ft = ft_local, &fl = fl_local, &fr = fr_local;
   side_fractions(I, bottom, work, fb);
   side_fractions(I, top, work, ft);
   side_fractions(J, left, work, fl);
@@ -187,33 +193,45 @@ bool fill_mapped_patch(const Walk& walk, WorkMesh& work) {
     g(I, j) = work.pts[right(j)];
   }
   const Point p00 = g(0, 0), p10 = g(I, 0), p11 = g(I, J), p01 = g(0, J);
-  for (int j = 1; j < J; ++j) {
-    const Point L = g(0, j), R = g(I, j);
-    const double hl = work.spacing[left(j)], hr = work.spacing[right(j)];
-    for (int i = 1; i < I; ++i) {
-      // The grid line from bottom i to top i meets the one from left j to
-      // right j at (u, v): u = a + v (b - a), v = c + u (d - c).
-      const double a = fb[i], b = ft[i], c = fl[j], d = fr[j];
-      const double u = (a + c * (b - a)) / (1.0 - (b - a) * (d - c));
-      const double v = c + u * (d - c);
-      const Point B = g(i, 0), T = g(i, J);
-      Point& p = g(i, j);
-      p.x = (1 - v) * B.x + v * T.x + (1 - u) * L.x + u * R.x -
-            ((1 - u) * (1 - v) * p00.x + u * (1 - v) * p10.x + u * v * p11.x + (1 - u) * v * p01.x);
-      p.y = (1 - v) * B.y + v * T.y + (1 - u) * L.y + u * R.y -
-            ((1 - u) * (1 - v) * p00.y + u * (1 - v) * p10.y + u * v * p11.y + (1 - u) * v * p01.y);
-      // Wanted edge length: a convex blend of the four sides' (positive).
-      h(i, j) = 0.5 * ((1 - v) * work.spacing[bottom(i)] + v * work.spacing[top(i)] + (1 - u) * hl + u * hr);
+  // Rows (and below, the quads and nodes of rows) are independent: ranges
+  // of rows in parallel give the same grid for every thread count.
+  const std::size_t rows = static_cast<std::size_t>(J);
+  const std::size_t chunks = chunk_count(grid.size(), threads, kGridPointsPerThread);
+  for_chunks(rows > 1 ? rows - 1 : 0, chunks, [&](std::size_t rb, std::size_t re, std::size_t) {
+    for (int j = static_cast<int>(rb) + 1; j < static_cast<int>(re) + 1; ++j) {
+      const Point L = g(0, j), R = g(I, j);
+      const double hl = work.spacing[left(j)], hr = work.spacing[right(j)];
+      for (int i = 1; i < I; ++i) {
+        // The grid line from bottom i to top i meets the one from left j to
+        // right j at (u, v): u = a + v (b - a), v = c + u (d - c).
+        const double a = fb[i], b = ft[i], c = fl[j], d = fr[j];
+        const double u = (a + c * (b - a)) / (1.0 - (b - a) * (d - c));
+        const double v = c + u * (d - c);
+        const Point B = g(i, 0), T = g(i, J);
+        Point& p = g(i, j);
+        p.x = (1 - v) * B.x + v * T.x + (1 - u) * L.x + u * R.x -
+              ((1 - u) * (1 - v) * p00.x + u * (1 - v) * p10.x + u * v * p11.x + (1 - u) * v * p01.x);
+        p.y = (1 - v) * B.y + v * T.y + (1 - u) * L.y + u * R.y -
+              ((1 - u) * (1 - v) * p00.y + u * (1 - v) * p10.y + u * v * p11.y + (1 - u) * v * p01.y);
+        // Wanted edge length: a convex blend of the four sides' (positive).
+        h(i, j) = 0.5 * ((1 - v) * work.spacing[bottom(i)] + v * work.spacing[top(i)] + (1 - u) * hl + u * hr);
+      }
     }
-  }
-  for (int j = 0; j < J; ++j)
-    for (int i = 0; i < I; ++i) {
-      const Point &a = g(i, j), &b = g(i + 1, j), &c = g(i + 1, j + 1), &d = g(i, j + 1);
-      if (!std::isfinite(a.x) || !std::isfinite(a.y)) return false;
-      if (!strictly_convex(a, b, c, d)) return false;
-      if (!(scaled_jacobian_of(a, b, c, d) >= kMinPatchScaledJacobian)) return false;
-      if (!(quad_clearance(a, b, c, d) > work.clearance)) return false;
-    }
+  });
+  std::vector<std::uint8_t> row_ok(chunks, 1);
+  for_chunks(rows, chunks, [&](std::size_t rb, std::size_t re, std::size_t chunk) {
+    for (int j = static_cast<int>(rb); j < static_cast<int>(re); ++j)
+      for (int i = 0; i < I; ++i) {
+        const Point &a = g(i, j), &b = g(i + 1, j), &c = g(i + 1, j + 1), &d = g(i, j + 1);
+        if (!std::isfinite(a.x) || !std::isfinite(a.y) || !strictly_convex(a, b, c, d) ||
+            !(scaled_jacobian_of(a, b, c, d) >= kMinPatchScaledJacobian) || !(quad_clearance(a, b, c, d) > work.clearance)) {
+          row_ok[chunk] = 0;
+          return;
+        }
+      }
+  });
+  for (std::uint8_t ok : row_ok)
+    if (!ok) return false;
 
   // Valid: commit. Interior nodes row by row, then the quads.
   std::vector<NodeId>& id = scratch.id;
@@ -235,14 +253,33 @@ bool fill_mapped_patch(const Walk& walk, WorkMesh& work) {
   reserve_for(work.ideal_valence, nodes);
   reserve_for(work.valence, nodes);
   reserve_for(work.quads, work.quads.size() + static_cast<std::size_t>(I) * static_cast<std::size_t>(J));
-  for (int j = 1; j < J; ++j)
-    for (int i = 1; i < I; ++i) {
-      const NodeId v = work.add_node(g(i, j), h(i, j), false, 4);
-      work.valence[v] = 4;
-      gid(i, j) = v;
+  // Interior node (i, j) gets id first + (j - 1)(I - 1) + i - 1: row by row, as one add_node after another would.
+  const std::size_t first = work.size();
+  const std::size_t first_quad = work.quads.size();
+  work.pts.resize(nodes);
+  work.spacing.resize(nodes);
+  work.fixed.resize(nodes, std::uint8_t{0});
+  work.ideal_valence.resize(nodes, static_cast<std::int8_t>(4));
+  work.valence.resize(nodes, 4);
+  work.quads.resize(first_quad + static_cast<std::size_t>(I) * static_cast<std::size_t>(J));
+  const std::size_t inner = static_cast<std::size_t>(I - 1);
+  for_chunks(rows > 1 ? rows - 1 : 0, chunks, [&](std::size_t rb, std::size_t re, std::size_t) {
+    for (std::size_t r = rb; r < re; ++r)
+      for (std::size_t c = 0; c < inner; ++c) {
+        const int i = static_cast<int>(c) + 1, j = static_cast<int>(r) + 1;
+        const std::size_t v = first + r * inner + c;
+        work.pts[v] = g(i, j);
+        work.spacing[v] = h(i, j);
+        gid(i, j) = static_cast<NodeId>(v);
+      }
+  });
+  for_chunks(rows, chunks, [&](std::size_t rb, std::size_t re, std::size_t) {
+    for (std::size_t r = rb; r < re; ++r) {
+      const int j = static_cast<int>(r);
+      Quad* out = work.quads.data() + first_quad + r * static_cast<std::size_t>(I);
+      for (int i = 0; i < I; ++i) out[i] = {gid(i, j), gid(i + 1, j), gid(i + 1, j + 1), gid(i, j + 1)};
     }
-  for (int j = 0; j < J; ++j)
-    for (int i = 0; i < I; ++i) work.quads.push_back({gid(i, j), gid(i + 1, j), gid(i + 1, j + 1), gid(i, j + 1)});
+  });
   for (int k = 0; k < n; ++k)
     if (k != c0 && k != c1 && k != c2 && k != c3) ++work.valence[walk[k]];
   return true;

@@ -52,7 +52,8 @@ std::optional<RectangleSides> detect_rectangle(const Walk& walk, const WorkMesh&
 /// the grid's interior nodes (ideal valence 4) and its quads
 /// (counter-clockwise) to `work`, adds 1 to the valence of each non-corner
 /// walk node (the grid line leaving it, as a splitting line would) and
-/// returns true. Otherwise changes nothing and returns false.
-bool fill_mapped_patch(const Walk& walk, WorkMesh& work);
+/// returns true. Otherwise changes nothing and returns false. A large grid
+/// is filled on `threads` threads (0 = every core), the same for every count.
+bool fill_mapped_patch(const Walk& walk, WorkMesh& work, int threads = 1);
 
 }  // namespace quadsplit::detail

@@ -102,7 +102,7 @@ void split_loops(std::vector<Pending>& stack, WorkMesh& work, const MeshOptions&
       ++stats.six_node;
       continue;
     }
-    if (options.mapped_patches && n >= kMinMappedNodes && fill_mapped_patch(walk, work)) {
+    if (options.mapped_patches && n >= kMinMappedNodes && fill_mapped_patch(walk, work, options.threads)) {
       ++stats.mapped;  // a logical rectangle: its structured grid, without split searches
       continue;
     }
