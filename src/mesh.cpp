@@ -51,7 +51,7 @@ QuadMesh to_quad_mesh(const detail::WorkMesh& work, const detail::PreparedDomain
   std::vector<std::int32_t> remap(work.size(), -1);
   QuadMesh out;
   const std::size_t nq = work.quads.size();
-  constexpr std::size_t kQuadsPerThread = 100000;  // below this a thread costs more than it saves
+  constexpr std::size_t kQuadsPerThread = 50000;  // below this a thread costs more than it saves
   const std::size_t chunks = detail::chunk_count(nq, threads, kQuadsPerThread);
   if (chunks <= 1 || 4 * nq >= static_cast<std::size_t>(INT32_MAX)) {
     out.quads.reserve(nq);

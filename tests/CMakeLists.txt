@@ -48,6 +48,7 @@ quadsplit_test(test_quality_stages test_quality_stages.cpp)
 quadsplit_test(test_boundary_cleanup test_boundary_cleanup.cpp)
 quadsplit_test(test_best_of_stages test_best_of_stages.cpp)
 quadsplit_test(test_parallel_smoothing test_parallel_smoothing.cpp)
+quadsplit_test(test_parallel_stages test_parallel_stages.cpp)
 target_compile_definitions(test_quality_stages PRIVATE QUADSPLIT_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
 quadsplit_test(test_resource_limits test_resource_limits.cpp)
 quadsplit_test(test_robustness_regressions test_robustness_regressions.cpp support/adversarial_domains.cpp

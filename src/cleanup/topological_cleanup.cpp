@@ -9,6 +9,7 @@
 #include "cleanup/irregular_count.hpp"
 #include "cleanup/quad_topology.hpp"
 #include "core/edge_floor.hpp"
+#include "smooth/parallel_ranges.hpp"
 #include "smooth/ring_quality.hpp"
 
 namespace quadsplit::detail {
@@ -35,7 +36,8 @@ constexpr int kHighValenceStep = 48;
 
 class Cleanup {
  public:
-  Cleanup(WorkMesh& work, double mesh_min, const CleanupRules& rules) : t_(work), rules_(rules) {
+  Cleanup(WorkMesh& work, double mesh_min, const CleanupRules& rules, int threads)
+      : t_(work), rules_(rules), threads_(threads) {
     double m = mesh_min;
     if (m < -1.0) {
       m = 2.0;
@@ -60,8 +62,32 @@ class Cleanup {
     auto stale = [&](std::uint32_t tried, const Quad& q) {
       return stamp_[q[0]] > tried || stamp_[q[1]] > tried || stamp_[q[2]] > tried || stamp_[q[3]] > tried;
     };
+    // With threads, each pass first runs the read-only first tests of every
+    // collapse and rotation in parallel on the mesh as it is; the pass then
+    // skips a candidate that failed them unless a move was accepted near it
+    // since: the same result for every thread count.
+    const std::size_t chunks = chunk_count(nq, threads_, kQuadsPerThread);
+    // (An accepted move sets every bit of the quads at the nodes it stamps
+    // and of their edge neighbours: all that a candidate's first tests read.)
+    std::vector<std::uint8_t> hopeful(chunks > 1 ? nq : 0, 0);
+    hopeful_ = chunks > 1 ? &hopeful : nullptr;
     for (int p = 0; p < passes; ++p) {
       std::size_t changed = 0;
+      if (chunks > 1)
+        for_chunks(nq, chunks, [&](std::size_t b, std::size_t e, std::size_t) {
+          for (std::size_t q = b; q < e; ++q) {
+            if (t_.dead[q]) continue;
+            std::uint8_t bits = 0;
+            for (int k = 0; k < 2; ++k)
+              if (collapse_hopeful(static_cast<std::int32_t>(q), k)) bits |= static_cast<std::uint8_t>(1 << k);
+            for (int k = 0; k < 4; ++k) {
+              const auto h = static_cast<std::int32_t>(4 * q) + k;
+              if (t_.twin[static_cast<std::size_t>(h)] > h && swap_hopeful(h)) bits |= static_cast<std::uint8_t>(4 << k);
+            }
+            hopeful[q] = bits;
+          }
+        });
+      auto hopeless = [&](std::size_t q, int bit) { return chunks > 1 && !(hopeful[q] & (1 << bit)); };
       for (std::size_t q = 0; q < nq; ++q)
         for (int k = 0; k < 2; ++k) {
           if (t_.dead[q]) continue;
@@ -69,6 +95,7 @@ class Cleanup {
           std::uint32_t& tried = tried_collapse[2 * q + static_cast<std::size_t>(k)];
           if (p > 0 && !stale(tried, before)) continue;
           tried = clock_;
+          if (hopeless(q, k)) continue;
           if (try_collapse(static_cast<std::int32_t>(q), k)) {
             ++stats.collapses, ++changed;
             touched(before.data(), 4);
@@ -96,6 +123,7 @@ class Cleanup {
         std::uint32_t& tried = tried_swap[h];
         if (p > 0 && !stale(tried, q1) && !stale(tried, q2)) continue;
         tried = clock_;
+        if (hopeless(h >> 2, 2 + static_cast<int>(h & 3))) continue;
         if (try_swap(hh)) {
           ++stats.swaps, ++changed;
           const NodeId hex[8] = {q1[0], q1[1], q1[2], q1[3], q2[0], q2[1], q2[2], q2[3]};
@@ -105,6 +133,7 @@ class Cleanup {
       ++stats.passes;
       if (changed == 0) break;
     }
+    hopeful_ = nullptr;
     std::vector<Quad>& quads = t_.work.quads;
     std::size_t w = 0;
     for (std::size_t q = 0; q < quads.size(); ++q)
@@ -116,6 +145,8 @@ class Cleanup {
  private:
   QuadTopology t_;
   CleanupRules rules_;
+  int threads_ = 1;
+  static constexpr std::size_t kQuadsPerThread = 50000;  // below this a thread costs more than it saves
   double floor_ = kFloor;
 
   // Irregular nodes first (the share users see), then how far they are from 4.
@@ -129,7 +160,8 @@ class Cleanup {
   static constexpr int kDirtyRadius = 3;
   std::uint32_t clock_ = 0;
   std::vector<std::uint32_t> stamp_, reach_;
-  std::vector<NodeId> frontier_, next_frontier_;
+  std::vector<NodeId> frontier_, next_frontier_, reached_;
+  std::vector<std::uint8_t>* hopeful_ = nullptr;  // the pass's first-test bits, when run in parallel
   std::vector<std::int32_t> fan_;
 
   // An accepted move around `seeds` (the nodes of its quads before the
@@ -138,12 +170,14 @@ class Cleanup {
     ++clock_;
     if (reach_.size() != stamp_.size()) reach_.assign(stamp_.size(), 0);
     frontier_.clear();
+    reached_.clear();
     for (int i = 0; i < n; ++i)
       if (reach_[seeds[i]] != clock_) reach_[seeds[i]] = clock_, frontier_.push_back(seeds[i]);
     for (NodeId v : frontier_) stamp_[v] = clock_;
     for (int r = 0; r < kDirtyRadius; ++r) {
       next_frontier_.clear();
       for (NodeId v : frontier_) {
+        if (hopeful_) reached_.push_back(v);
         t_.fan(v, fan_);
         for (std::int32_t h : fan_)
           for (NodeId u : t_.work.quads[h >> 2])
@@ -154,6 +188,19 @@ class Cleanup {
             }
       }
       frontier_.swap(next_frontier_);
+    }
+    if (!hopeful_) return;
+    for (NodeId v : frontier_) reached_.push_back(v);
+    for (NodeId v : reached_) {
+      t_.fan(v, fan_);
+      for (std::int32_t h : fan_) {
+        const std::int32_t q = h >> 2;
+        (*hopeful_)[static_cast<std::size_t>(q)] = 0xff;
+        for (int k = 0; k < 4; ++k) {
+          const std::int32_t tw = t_.twin[static_cast<std::size_t>(4 * q + k)];
+          if (tw >= 0) (*hopeful_)[static_cast<std::size_t>(tw >> 2)] = 0xff;
+        }
+      }
     }
   }
 
@@ -459,6 +506,42 @@ class Cleanup {
     return false;
   }
 
+  // The read-only first tests of try_collapse / try_swap (keep them the
+  // same): false means that try would return false before changing anything.
+  bool collapse_hopeful(std::int32_t q, int k) const {
+    const Quad& quad = t_.work.quads[q];
+    const NodeId a = quad[k], b = quad[k + 1], c = quad[(k + 2) % 4], d = quad[(k + 3) % 4];
+    if (!usable(a) || !usable(b) || !usable(c) || !usable(d)) return false;
+    if (t_.valence[a] != 3 || t_.valence[c] != 3 || t_.valence[b] < 4 || t_.valence[d] < 4) return false;
+    return irregularity(3) + irregularity(3) + irregularity(t_.valence[b]) + irregularity(t_.valence[d]) -
+               irregularity(4) - irregularity(t_.valence[b] - 1) - irregularity(t_.valence[d] - 1) >
+           0;
+  }
+  bool swap_hopeful(std::int32_t h) const {
+    const std::int32_t tw = t_.twin[h];
+    const std::int32_t q1 = h >> 2, q2 = tw >> 2;
+    if (q1 == q2 || t_.dead[q2]) return false;
+    const int k1 = h & 3, k2 = tw & 3;
+    const Quad& Q1 = t_.work.quads[q1];
+    const Quad& Q2 = t_.work.quads[q2];
+    const NodeId a = Q1[k1], b = Q1[(k1 + 1) % 4];
+    if (t_.work.fixed[a] && t_.work.fixed[b]) return false;
+    if (!may_lose(a) || !may_lose(b)) return false;
+    const std::array<NodeId, 6> H = {b, Q1[(k1 + 2) % 4], Q1[(k1 + 3) % 4], a, Q2[(k2 + 2) % 4], Q2[(k2 + 3) % 4]};
+    bool at_boundary = false;
+    for (NodeId v : H) at_boundary = at_boundary || !t_.free[v];
+    const double base = cost(a, t_.valence[a] - 1) - cost(a, t_.valence[a]) + cost(b, t_.valence[b] - 1) -
+                        cost(b, t_.valence[b]);
+    for (int s = 1; s <= 2; ++s) {
+      const NodeId x = H[s], y = H[s + 3];
+      if (t_.corner[x] < 0 || t_.corner[y] < 0) continue;
+      const double gain = -(base + cost(x, t_.valence[x] + 1) - cost(x, t_.valence[x]) + cost(y, t_.valence[y] + 1) -
+                            cost(y, t_.valence[y]));
+      if (gain >= 0.0 || (at_boundary && gain >= -kRescueCost)) return true;
+    }
+    return false;
+  }
+
   bool try_swap(std::int32_t h) {
     const std::int32_t tw = t_.twin[h];
     const std::int32_t q1 = h >> 2, q2 = tw >> 2;
@@ -565,7 +648,7 @@ CleanupStats topological_cleanup(WorkMesh& work, int passes, double mesh_min, co
   // Every move needs an irregular free node; without one (a structured
   // mesh) one counting pass is all it costs.
   if (!any_irregular_free_node(work, threads)) return {};
-  Cleanup c(work, mesh_min, rules);
+  Cleanup c(work, mesh_min, rules, threads);
   return c.run(passes);
 }
 

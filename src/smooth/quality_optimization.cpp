@@ -4,6 +4,8 @@
 #include <atomic>
 #include <cmath>
 #include <vector>
+#include <cstdio>
+#include <cstdlib>
 
 #include "core/edge_floor.hpp"
 #include "smooth/parallel_ranges.hpp"
@@ -61,7 +63,9 @@ OptimizeStats optimize_worst_quality(WorkMesh& work, const NodeRings& rings, int
     double* d2 = sc.d2.data();
     ring_corners(work, rings, v, corners);
     const double h2 = ring_edges2(corners, ring, start, d2);
-    double best = ring_quality_at<true>(work, rings, v, corners, d2, start, sc.best_trial.data(), -INFINITY);
+    std::int32_t limiting = 0, trial_limiting = 0;  // the slot of the worst moving corner at best_pos
+    double best =
+        ring_quality_at<true>(work, rings, v, corners, d2, start, sc.best_trial.data(), -INFINITY, 0, &limiting);
     if (best < 0.0) return;
     Point best_pos = start;
     const double h = std::sqrt(h2);
@@ -78,9 +82,11 @@ OptimizeStats optimize_worst_quality(WorkMesh& work, const NodeRings& rings, int
         for (const auto& d : kDirs) {
           const Point p{centre.x + step * d[0], centre.y + step * d[1]};
           if (ring_edges2(corners, ring, p, d2) < floor2) continue;
-          const double q = ring_quality_at<true>(work, rings, v, corners, d2, p, sc.trial.data(), best + 1e-9);
+          const double q = ring_quality_at<true>(work, rings, v, corners, d2, p, sc.trial.data(), best + 1e-9, limiting,
+                                                 &trial_limiting);
           if (q > best + 1e-9) {
             best = q;
+            limiting = trial_limiting;
             best_pos = p;
             sc.best_trial.swap(sc.trial);
             improved = true;
@@ -156,6 +162,7 @@ OptimizeStats optimize_worst_quality(WorkMesh& work, const NodeRings& rings, int
     }
     std::size_t moved_after = 0;
     for (const Scratch& sc : scratch) moved_after += sc.moves;
+    if (std::getenv("PERF5")) std::fprintf(stderr, "opt sweep %d cand %zu moved %zu\n", s, candidates.size(), moved_after - moved_before);
     ++stats.sweeps;
     if (moved_after == moved_before) break;
   }

@@ -147,19 +147,25 @@ inline double ring_edges2(const RingCorner* c, std::int32_t k, const Point& p, d
 
 /// ring_quality (Moving = false, bound = at_least) or ring_moving_quality
 /// (Moving = true, bound = at_most) from ring_corners and ring_edges2 at p:
-/// the same values and the same early exits.
+/// the same values and the same decisions. The quads are taken from slot
+/// `first` on (the one that limited the last position is the likeliest to
+/// stop a worse one early; a complete evaluation is a minimum, the same in
+/// any order); `limiting` gets the slot of the minimum of a complete one.
 template <bool Moving>
 inline double ring_quality_at(const WorkMesh& work, const NodeRings& rings, NodeId v, const RingCorner* c,
-                              const double* d2, const Point& p, double* out, double bound) {
+                              const double* d2, const Point& p, double* out, double bound, std::int32_t first = 0,
+                              std::int32_t* limiting = nullptr) {
   const std::int32_t b = rings.begin(v), k = rings.end(v) - b;
   double worst = 2.0;
-  const double l_first = std::sqrt(d2[0]);
+  std::int32_t worst_at = first;
+  const double l_first = std::sqrt(d2[first]);
   double l0 = l_first;
-  for (std::int32_t i = 0; i < k; ++i) {
+  std::int32_t i = first;
+  for (std::int32_t step = 0; step < k; ++step) {
     const RingCorner& r = c[i];
     const std::int32_t j = i + 1 < k ? i + 1 : 0;
     const RingCorner& rn = c[j];
-    const double l3 = j == 0 ? l_first : std::sqrt(d2[j]);
+    const double l3 = j == first ? l_first : std::sqrt(d2[j]);
     const double e0x = r.ax - p.x, e0y = r.ay - p.y;    // p -> a
     const double e3x = p.x - rn.ax, e3y = p.y - rn.ay;  // n -> p
     const double cp = (e3x * e0y - e3y * e0x) / (l3 * l0);
@@ -179,17 +185,19 @@ inline double ring_quality_at(const WorkMesh& work, const NodeRings& rings, Node
         ok = false;
     }
     if (!ok) return -1.0;
-    if constexpr (Moving) {
-      out[i] = q;
-      worst = std::min(worst, pab);
-      if (worst <= bound) return worst;
-    } else {
+    const double value = Moving ? pab : q;  // (a valid quad's values are numbers: no NaN here)
+    if constexpr (!Moving) {
       if (q < bound) return q;
-      out[i] = q;
-      worst = std::min(worst, q);
+    }
+    out[i] = q;
+    if (value < worst) worst = value, worst_at = i;
+    if constexpr (Moving) {
+      if (worst <= bound) return worst;
     }
     l0 = l3;
+    i = j;
   }
+  if (limiting) *limiting = worst_at;
   return worst;
 }
 

@@ -1,0 +1,88 @@
+// The parallel parts of the mapped-patch fill give the same grid for every
+// thread count (the renumbering of the result and the clean-up's parallel
+// first tests are covered by test_parallel_smoothing's whole-mesher test).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <numbers>
+#include <vector>
+
+#include "core/work_mesh.hpp"
+#include "split/mapped_patch.hpp"
+
+namespace quadsplit::detail {
+namespace {
+
+// A graded annulus sector r in [1, 3] x angle [0, span] as an input loop
+// (radial sides of `radial` edges, graded; arcs of `arc` edges).
+WorkMesh annulus_loop(int radial, int arc, double span, Walk& walk) {
+  std::vector<Point> p;
+  auto r_at = [radial](int k) { return 1.0 + 2.0 * std::pow(static_cast<double>(k) / radial, 1.3); };
+  for (int k = 0; k < radial; ++k) p.push_back({r_at(k), 0.0});
+  for (int k = 0; k < arc; ++k) {
+    const double t = span * k / arc;
+    p.push_back({3.0 * std::cos(t), 3.0 * std::sin(t)});
+  }
+  for (int k = radial; k > 0; --k) p.push_back({r_at(k) * std::cos(span), r_at(k) * std::sin(span)});
+  for (int k = arc; k > 0; --k) {
+    const double t = span * k / arc;
+    p.push_back({std::cos(t), std::sin(t)});
+  }
+  WorkMesh w;
+  const std::size_t n = p.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Point& a = p[k];
+    const Point& b = p[(k + n - 1) % n];
+    const Point& c = p[(k + 1) % n];
+    const double h = 0.5 * (std::hypot(a.x - b.x, a.y - b.y) + std::hypot(c.x - a.x, c.y - a.y));
+    const NodeId v = w.add_node(a, h, true, 4);
+    w.valence[v] = 2;
+    walk.push_back(v);
+  }
+  w.clearance = 1e-12;
+  return w;
+}
+
+TEST(ParallelMappedPatch, TheSameGridForOneTwoAndThreeThreads) {
+  Walk walk;
+  const WorkMesh base = annulus_loop(500, 700, 0.5 * std::numbers::pi, walk);  // 350,000 quads: 3 ranges of rows
+  WorkMesh one = base;
+  ASSERT_TRUE(fill_mapped_patch(walk, one, 1));
+  ASSERT_EQ(one.quads.size(), 350000u);
+  for (int threads : {2, 3, 0}) {
+    WorkMesh w = base;
+    ASSERT_TRUE(fill_mapped_patch(walk, w, threads)) << threads;
+    ASSERT_EQ(w.pts.size(), one.pts.size()) << threads;
+    EXPECT_EQ(std::memcmp(w.pts.data(), one.pts.data(), w.pts.size() * sizeof(Point)), 0) << threads;
+    EXPECT_EQ(w.spacing, one.spacing) << threads;
+    EXPECT_EQ(w.quads, one.quads) << threads;
+    EXPECT_EQ(w.valence, one.valence) << threads;
+    EXPECT_EQ(w.fixed, one.fixed) << threads;
+    EXPECT_EQ(w.ideal_valence, one.ideal_valence) << threads;
+  }
+  // Every interior node is in four quads, numbered row by row after the loop's.
+  std::vector<int> count(one.size(), 0);
+  for (const Quad& q : one.quads)
+    for (NodeId v : q) ++count[v];
+  for (std::size_t v = walk.size(); v < one.size(); ++v) ASSERT_EQ(count[v], 4) << v;
+}
+
+TEST(ParallelMappedPatch, RefusesAFoldingGridWithThreadsToo) {
+  // Three quarters of an annulus: the transfinite grid between its corners
+  // folds in the middle, and no thread count commits anything.
+  Walk walk;
+  const WorkMesh w = annulus_loop(400, 900, 1.5 * std::numbers::pi, walk);
+  const std::size_t nodes = w.size();
+  for (int threads : {1, 2, 3}) {
+    WorkMesh t = w;
+    EXPECT_FALSE(fill_mapped_patch(walk, t, threads)) << threads;
+    EXPECT_EQ(t.size(), nodes) << threads;
+    EXPECT_TRUE(t.quads.empty()) << threads;
+    EXPECT_EQ(t.valence, w.valence) << threads;
+  }
+}
+
+}  // namespace
+}  // namespace quadsplit::detail
