@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include "core/work_mesh.hpp"
@@ -69,16 +70,56 @@ TEST(ParallelMappedPatch, TheSameGridForOneTwoAndThreeThreads) {
   for (std::size_t v = walk.size(); v < one.size(); ++v) ASSERT_EQ(count[v], 4) << v;
 }
 
+// A fine version of test_mapped_patch's folding rectangle: [0, 8] x [0, 2.5]
+// whose bottom side has a bump most of the way up; the transfinite grid
+// folds over it. `s` refines every side s times.
+WorkMesh bump_loop(int s, Walk& walk) {
+  std::vector<Point> p;
+  const double flat = 0.2 / s;
+  Point at{0, 0};
+  while (at.x < 2 - 1e-9) {
+    p.push_back(at);
+    at.x += flat;
+  }
+  at.x = 2;
+  const double dirs[] = {0, 28, 56, 84, 84, 84, 56, 28, 0, -28, -56, -84, -84, -84, -56, -28, 0};
+  for (double d : dirs)
+    for (int k = 0; k < s; ++k) {
+      p.push_back(at);
+      at = {at.x + 0.4 / s * std::cos(d * std::numbers::pi / 180), at.y + 0.4 / s * std::sin(d * std::numbers::pi / 180)};
+    }
+  at.y = 0;
+  while (at.x < 8 - 0.5 * flat) {
+    p.push_back(at);
+    at.x += flat;
+  }
+  const int bottom = static_cast<int>(p.size()), across = 3 * s;
+  auto line = [&p](Point a, Point b, int edges) {
+    for (int k = 0; k < edges; ++k) p.push_back({a.x + (b.x - a.x) * k / edges, a.y + (b.y - a.y) * k / edges});
+  };
+  line({8, 0}, {8, 2.5}, across);
+  line({8, 2.5}, {0, 2.5}, bottom);
+  line({0, 2.5}, {0, 0}, across);
+  WorkMesh w;
+  for (const Point& q : p) {
+    const NodeId v = w.add_node(q, 0.2 / s, true, 4);
+    w.valence[v] = 2;
+    walk.push_back(v);
+  }
+  w.clearance = 1e-12;
+  return w;
+}
+
 TEST(ParallelMappedPatch, RefusesAFoldingGridWithThreadsToo) {
-  // Three quarters of an annulus: the transfinite grid between its corners
-  // folds in the middle, and no thread count commits anything.
   Walk walk;
-  const WorkMesh w = annulus_loop(400, 900, 1.5 * std::numbers::pi, walk);
-  const std::size_t nodes = w.size();
+  const WorkMesh w = bump_loop(44, walk);  // about 1,700 x 130 grid points: 2 ranges of rows
+  const std::optional<RectangleSides> sides = detect_rectangle(walk, w);
+  ASSERT_TRUE(sides) << "the shape must pass detection for this test to mean anything";
+  ASSERT_GE(static_cast<double>(sides->i + 1) * (sides->j + 1), 200000.0);
   for (int threads : {1, 2, 3}) {
     WorkMesh t = w;
     EXPECT_FALSE(fill_mapped_patch(walk, t, threads)) << threads;
-    EXPECT_EQ(t.size(), nodes) << threads;
+    EXPECT_EQ(t.size(), w.size()) << threads;
     EXPECT_TRUE(t.quads.empty()) << threads;
     EXPECT_EQ(t.valence, w.valence) << threads;
   }
