@@ -4,8 +4,6 @@
 #include <atomic>
 #include <cmath>
 #include <vector>
-#include <cstdio>
-#include <cstdlib>
 
 #include "core/edge_floor.hpp"
 #include "smooth/parallel_ranges.hpp"
@@ -15,7 +13,7 @@ namespace quadsplit::detail {
 namespace {
 
 constexpr std::size_t kQuadsPerThread = 50000;  // below these a thread costs more than it saves
-constexpr std::size_t kNodesPerThread = 2000;
+constexpr std::size_t kNodesPerThread = 20000;  // seam nodes of a colour scanned per thread
 
 constexpr double kDirs[8][2] = {{1, 0},  {0.7071067811865476, 0.7071067811865476},   {0, 1},
                                 {-0.7071067811865476, 0.7071067811865476},           {-1, 0},
@@ -36,7 +34,7 @@ OptimizeStats optimize_worst_quality(WorkMesh& work, const NodeRings& rings, int
   struct Scratch {
     std::vector<double> trial, best_trial, d2;
     std::vector<RingCorner> corners;
-    std::vector<NodeId> found;  // candidates found in this range of quads
+    std::size_t found = 0;  // candidates this range of quads marked first
     std::size_t moves = 0;
   };
   std::vector<Scratch> scratch(max_chunks);
@@ -47,8 +45,6 @@ OptimizeStats optimize_worst_quality(WorkMesh& work, const NodeRings& rings, int
     sc.corners.resize(sc.trial.size());
   }
   std::vector<int> mark(work.size(), -1);  // sweep that made the node a candidate
-  std::vector<NodeId> candidates, by_colour;
-  std::vector<std::int32_t> colour_at(static_cast<std::size_t>(rings.colours()) + 1);
   // Sweep in which a node's ring last changed: a node whose ring did not
   // change since its last search would find the same (no) move again.
   std::vector<int> changed(work.size(), 0);
@@ -107,62 +103,49 @@ OptimizeStats optimize_worst_quality(WorkMesh& work, const NodeRings& rings, int
     ++sc.moves;
   };
   for (int s = 0; s < sweeps; ++s) {
-    // The movable nodes of the quads below target whose ring changed since
-    // their last search; a node is listed by the first range that sees it.
+    // Marks (mark = s) the movable nodes of the quads below target whose
+    // ring changed since their last search; each range counts the nodes it
+    // marked first.
     parallel_ranges(nq, threads, kQuadsPerThread, [&](std::size_t b, std::size_t e, std::size_t chunk) {
-      std::vector<NodeId>& found = scratch[chunk].found;
-      found.clear();
+      std::size_t found = 0;
       for (std::size_t k = b; k < e; ++k) {
         if (!(sj[k] < target)) continue;
         for (NodeId v : work.quads[k]) {
           if (!rings.movable[v] || changed[v] < s) continue;
           std::atomic_ref<int> m(mark[v]);
-          if (m.load(std::memory_order_relaxed) != s && m.exchange(s, std::memory_order_relaxed) != s) found.push_back(v);
+          if (m.load(std::memory_order_relaxed) != s && m.exchange(s, std::memory_order_relaxed) != s) ++found;
         }
       }
+      scratch[chunk].found = found;
     });
-    candidates.clear();
-    for (const Scratch& sc : scratch) candidates.insert(candidates.end(), sc.found.begin(), sc.found.end());
-    if (candidates.empty()) {
+    std::size_t candidates = 0;
+    for (Scratch& sc : scratch) candidates += sc.found, sc.found = 0;
+    if (candidates == 0) {
       ++stats.sweeps;
       break;
     }
-    // Inner candidates block by block (blocks in parallel, each in node
-    // order), then seam candidates colour by colour: the result depends on
-    // neither quad order nor threads.
-    std::sort(candidates.begin(), candidates.end());
-    std::fill(colour_at.begin(), colour_at.end(), 0);
-    for (NodeId v : candidates)
-      if (rings.colour[v] >= 0) ++colour_at[rings.colour[v] + 1];
-    for (std::size_t c = 0; c + 1 < colour_at.size(); ++c) colour_at[c + 1] += colour_at[c];
-    by_colour.resize(static_cast<std::size_t>(colour_at.back()));
-    {
-      std::vector<std::int32_t> at(colour_at.begin(), colour_at.end() - 1);
-      for (NodeId v : candidates)
-        if (rings.colour[v] >= 0) by_colour[at[rings.colour[v]]++] = v;
-    }
-    std::size_t inner = 0;  // the inner candidates, ascending, to the front
-    for (std::size_t i = 0; i < candidates.size(); ++i)
-      if (rings.colour[candidates[i]] < 0) candidates[inner++] = candidates[i];
+    // The marked inner nodes block by block (blocks in parallel, each in
+    // node order), then the marked seam nodes colour by colour: the result
+    // depends on neither quad order nor threads. (Scanning the blocks' and
+    // colours' node lists, which are ascending, needs no sort.)
     std::size_t moved_before = 0;
     for (const Scratch& sc : scratch) moved_before += sc.moves;
-    const auto inner_end = candidates.begin() + static_cast<std::ptrdiff_t>(inner);
     for_each_item(rings.blocks(), chunk_count(rings.blocks(), threads, 1), [&](std::size_t block, std::size_t worker) {
-      const auto lo = static_cast<NodeId>(block) * NodeRings::kBlockNodes;
-      const auto first = std::lower_bound(candidates.begin(), inner_end, lo);
-      const auto last = std::lower_bound(first, inner_end, lo + NodeRings::kBlockNodes);
-      for (auto it = first; it != last; ++it) search(*it, s, scratch[worker]);
+      for (std::int32_t i = rings.inner_start[block]; i < rings.inner_start[block + 1]; ++i) {
+        const NodeId v = rings.inner_nodes[static_cast<std::size_t>(i)];
+        if (mark[v] == s) search(v, s, scratch[worker]);
+      }
     });
     for (int c = 0; c < rings.colours(); ++c) {
-      const NodeId* nodes = by_colour.data() + colour_at[c];
-      const auto n = static_cast<std::size_t>(colour_at[c + 1] - colour_at[c]);
+      const NodeId* nodes = rings.colour_nodes.data() + rings.colour_start[c];
+      const auto n = static_cast<std::size_t>(rings.colour_start[c + 1] - rings.colour_start[c]);
       parallel_ranges(n, threads, kNodesPerThread, [&](std::size_t b, std::size_t e, std::size_t chunk) {
-        for (std::size_t i = b; i < e; ++i) search(nodes[i], s, scratch[chunk]);
+        for (std::size_t i = b; i < e; ++i)
+          if (mark[nodes[i]] == s) search(nodes[i], s, scratch[chunk]);
       });
     }
     std::size_t moved_after = 0;
     for (const Scratch& sc : scratch) moved_after += sc.moves;
-    if (std::getenv("PERF5")) std::fprintf(stderr, "opt sweep %d cand %zu moved %zu\n", s, candidates.size(), moved_after - moved_before);
     ++stats.sweeps;
     if (moved_after == moved_before) break;
   }
