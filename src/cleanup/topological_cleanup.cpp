@@ -62,18 +62,20 @@ class Cleanup {
     auto stale = [&](std::uint32_t tried, const Quad& q) {
       return stamp_[q[0]] > tried || stamp_[q[1]] > tried || stamp_[q[2]] > tried || stamp_[q[3]] > tried;
     };
-    // With threads, each pass first runs the read-only first tests of every
-    // collapse and rotation in parallel on the mesh as it is; the pass then
-    // skips a candidate that failed them unless a move was accepted near it
-    // since: the same result for every thread count.
+    // With threads, the first pass first runs the read-only first tests of
+    // every collapse and rotation in parallel on the mesh as it is; the pass
+    // then skips a candidate that failed them unless a move was accepted near
+    // it since: the same result for every thread count. (Later passes try
+    // little beyond the stamped candidates: the parallel tests would cost more.)
     const std::size_t chunks = chunk_count(nq, threads_, kQuadsPerThread);
     // (An accepted move sets every bit of the quads at the nodes it stamps
     // and of their edge neighbours: all that a candidate's first tests read.)
     std::vector<std::uint8_t> hopeful(chunks > 1 ? nq : 0, 0);
-    hopeful_ = chunks > 1 ? &hopeful : nullptr;
     for (int p = 0; p < passes; ++p) {
       std::size_t changed = 0;
-      if (chunks > 1)
+      const bool first_tests = chunks > 1 && p == 0;
+      hopeful_ = first_tests ? &hopeful : nullptr;
+      if (first_tests)
         for_chunks(nq, chunks, [&](std::size_t b, std::size_t e, std::size_t) {
           for (std::size_t q = b; q < e; ++q) {
             if (t_.dead[q]) continue;
@@ -87,7 +89,7 @@ class Cleanup {
             hopeful[q] = bits;
           }
         });
-      auto hopeless = [&](std::size_t q, int bit) { return chunks > 1 && !(hopeful[q] & (1 << bit)); };
+      auto hopeless = [&](std::size_t q, int bit) { return first_tests && !(hopeful[q] & (1 << bit)); };
       for (std::size_t q = 0; q < nq; ++q)
         for (int k = 0; k < 2; ++k) {
           if (t_.dead[q]) continue;
