@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -57,6 +58,12 @@ class Cleanup {
     // accepted move stamps every node within kDirtyRadius quads of that.
     // Skipping only what would fail again, the result is that of full passes.
     stamp_.assign(static_cast<std::size_t>(nv), 0);
+    // Candidates a pass visits (bits, ascending; all in the first pass):
+    // the stamping also marks the candidates whose nodes it stamps, so a
+    // later pass walks only the marked ones (a superset of the stale ones).
+    todo_collapse_.assign((nq + 63) / 64, ~std::uint64_t{0});
+    todo_remove_.assign((static_cast<std::size_t>(nv) + 63) / 64, ~std::uint64_t{0});
+    todo_swap_.assign((4 * nq + 63) / 64, ~std::uint64_t{0});
     std::vector<std::uint32_t> tried_collapse(2 * nq, 0), tried_remove(static_cast<std::size_t>(nv), 0),
         tried_swap(4 * nq, 0);
     auto stale = [&](std::uint32_t tried, const Quad& q) {
@@ -90,7 +97,7 @@ class Cleanup {
           }
         });
       auto hopeless = [&](std::size_t q, int bit) { return first_tests && !(hopeful[q] & (1 << bit)); };
-      for (std::size_t q = 0; q < nq; ++q)
+      each_marked(todo_collapse_, nq, [&](std::size_t q) {
         for (int k = 0; k < 2; ++k) {
           if (t_.dead[q]) continue;
           const Quad before = t_.work.quads[q];
@@ -103,11 +110,13 @@ class Cleanup {
             touched(before.data(), 4);
           }
         }
-      for (NodeId v = 0; v < nv; ++v) {
-        std::uint32_t& tried = tried_remove[static_cast<std::size_t>(v)];
-        if (p > 0 && !(stamp_[v] > tried)) continue;
+      });
+      each_marked(todo_remove_, static_cast<std::size_t>(nv), [&](std::size_t vi) {
+        const auto v = static_cast<NodeId>(vi);
+        std::uint32_t& tried = tried_remove[vi];
+        if (p > 0 && !(stamp_[v] > tried)) return;
         tried = clock_;
-        if (!(t_.free[v] && t_.valence[v] == 3 && t_.corner[v] >= 0)) continue;
+        if (!(t_.free[v] && t_.valence[v] == 3 && t_.corner[v] >= 0)) return;
         NodeId ring[7];
         int n = 0;
         ring[n++] = v;
@@ -117,21 +126,21 @@ class Cleanup {
           ++stats.removals, ++changed;
           touched(ring, n);
         }
-      }
-      for (std::size_t h = 0; h < 4 * nq; ++h) {
+      });
+      each_marked(todo_swap_, 4 * nq, [&](std::size_t h) {
         const auto hh = static_cast<std::int32_t>(h);
-        if (t_.dead[h >> 2] || !(t_.twin[h] > hh)) continue;
+        if (t_.dead[h >> 2] || !(t_.twin[h] > hh)) return;
         const Quad q1 = t_.work.quads[h >> 2], q2 = t_.work.quads[static_cast<std::size_t>(t_.twin[h] >> 2)];
         std::uint32_t& tried = tried_swap[h];
-        if (p > 0 && !stale(tried, q1) && !stale(tried, q2)) continue;
+        if (p > 0 && !stale(tried, q1) && !stale(tried, q2)) return;
         tried = clock_;
-        if (hopeless(h >> 2, 2 + static_cast<int>(h & 3))) continue;
+        if (hopeless(h >> 2, 2 + static_cast<int>(h & 3))) return;
         if (try_swap(hh)) {
           ++stats.swaps, ++changed;
           const NodeId hex[8] = {q1[0], q1[1], q1[2], q1[3], q2[0], q2[1], q2[2], q2[3]};
           touched(hex, 8);
         }
-      }
+      });
       ++stats.passes;
       if (changed == 0) break;
     }
@@ -163,6 +172,7 @@ class Cleanup {
   std::uint32_t clock_ = 0;
   std::vector<std::uint32_t> stamp_, reach_;
   std::vector<NodeId> frontier_, next_frontier_, reached_;
+  std::vector<std::uint64_t> todo_collapse_, todo_remove_, todo_swap_;
   std::vector<std::uint8_t>* hopeful_ = nullptr;  // the pass's first-test bits, when run in parallel
   std::vector<std::int32_t> fan_;
 
@@ -179,7 +189,7 @@ class Cleanup {
     for (int r = 0; r < kDirtyRadius; ++r) {
       next_frontier_.clear();
       for (NodeId v : frontier_) {
-        if (hopeful_) reached_.push_back(v);
+        reached_.push_back(v);
         t_.fan(v, fan_);
         for (std::int32_t h : fan_)
           for (NodeId u : t_.work.quads[h >> 2])
@@ -191,18 +201,44 @@ class Cleanup {
       }
       frontier_.swap(next_frontier_);
     }
-    if (!hopeful_) return;
     for (NodeId v : frontier_) reached_.push_back(v);
+    auto mark = [](std::vector<std::uint64_t>& bits, std::size_t i) { bits[i >> 6] |= std::uint64_t{1} << (i & 63); };
     for (NodeId v : reached_) {
+      mark(todo_remove_, static_cast<std::size_t>(v));
       t_.fan(v, fan_);
       for (std::int32_t h : fan_) {
         const std::int32_t q = h >> 2;
-        (*hopeful_)[static_cast<std::size_t>(q)] = 0xff;
+        mark(todo_collapse_, static_cast<std::size_t>(q));
+        if (hopeful_) (*hopeful_)[static_cast<std::size_t>(q)] = 0xff;
         for (int k = 0; k < 4; ++k) {
+          mark(todo_swap_, static_cast<std::size_t>(4 * q + k));
           const std::int32_t tw = t_.twin[static_cast<std::size_t>(4 * q + k)];
-          if (tw >= 0) (*hopeful_)[static_cast<std::size_t>(tw >> 2)] = 0xff;
+          if (tw < 0) continue;
+          mark(todo_swap_, static_cast<std::size_t>(tw));
+          if (hopeful_) (*hopeful_)[static_cast<std::size_t>(tw >> 2)] = 0xff;
         }
       }
+    }
+  }
+
+  // Calls f(i) for the marked i < n in ascending order, unmarking each
+  // first; an i marked during the walk is visited in it if it lies ahead,
+  // else left for the next walk.
+  template <class F>
+  static void each_marked(std::vector<std::uint64_t>& bits, std::size_t n, F&& f) {
+    std::size_t i = 0;
+    while (i < n) {
+      std::size_t w = i >> 6;
+      std::uint64_t word = bits[w] & (~std::uint64_t{0} << (i & 63));
+      while (word == 0) {
+        if (++w >= bits.size()) return;
+        word = bits[w];
+      }
+      const std::size_t j = (w << 6) + static_cast<std::size_t>(std::countr_zero(word));
+      if (j >= n) return;
+      bits[w] &= ~(std::uint64_t{1} << (j & 63));
+      f(j);
+      i = j + 1;
     }
   }
 
