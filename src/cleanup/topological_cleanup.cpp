@@ -171,7 +171,7 @@ class Cleanup {
   static constexpr int kDirtyRadius = 3;
   std::uint32_t clock_ = 0;
   std::vector<std::uint32_t> stamp_, reach_;
-  std::vector<NodeId> frontier_, next_frontier_, reached_;
+  std::vector<NodeId> frontier_, next_frontier_;
   std::vector<std::uint64_t> todo_collapse_, todo_remove_, todo_swap_;
   std::vector<std::uint8_t>* hopeful_ = nullptr;  // the pass's first-test bits, when run in parallel
   std::vector<std::int32_t> fan_;
@@ -181,31 +181,10 @@ class Cleanup {
   void touched(const NodeId* seeds, int n) {
     ++clock_;
     if (reach_.size() != stamp_.size()) reach_.assign(stamp_.size(), 0);
-    frontier_.clear();
-    reached_.clear();
-    for (int i = 0; i < n; ++i)
-      if (reach_[seeds[i]] != clock_) reach_[seeds[i]] = clock_, frontier_.push_back(seeds[i]);
-    for (NodeId v : frontier_) stamp_[v] = clock_;
-    for (int r = 0; r < kDirtyRadius; ++r) {
-      next_frontier_.clear();
-      for (NodeId v : frontier_) {
-        reached_.push_back(v);
-        t_.fan(v, fan_);
-        for (std::int32_t h : fan_)
-          for (NodeId u : t_.work.quads[h >> 2])
-            if (reach_[u] != clock_) {
-              reach_[u] = clock_;
-              stamp_[u] = clock_;
-              next_frontier_.push_back(u);
-            }
-      }
-      frontier_.swap(next_frontier_);
-    }
-    for (NodeId v : frontier_) reached_.push_back(v);
     auto mark = [](std::vector<std::uint64_t>& bits, std::size_t i) { bits[i >> 6] |= std::uint64_t{1} << (i & 63); };
-    for (NodeId v : reached_) {
+    // Marks the candidates of stamped node v, whose quads are in fan_.
+    auto mark_fan = [&](NodeId v) {
       mark(todo_remove_, static_cast<std::size_t>(v));
-      t_.fan(v, fan_);
       for (std::int32_t h : fan_) {
         const std::int32_t q = h >> 2;
         mark(todo_collapse_, static_cast<std::size_t>(q));
@@ -218,6 +197,29 @@ class Cleanup {
           if (hopeful_) (*hopeful_)[static_cast<std::size_t>(tw >> 2)] = 0xff;
         }
       }
+    };
+    frontier_.clear();
+    for (int i = 0; i < n; ++i)
+      if (reach_[seeds[i]] != clock_) reach_[seeds[i]] = clock_, frontier_.push_back(seeds[i]);
+    for (NodeId v : frontier_) stamp_[v] = clock_;
+    for (int r = 0; r < kDirtyRadius; ++r) {
+      next_frontier_.clear();
+      for (NodeId v : frontier_) {
+        t_.fan(v, fan_);
+        mark_fan(v);
+        for (std::int32_t h : fan_)
+          for (NodeId u : t_.work.quads[h >> 2])
+            if (reach_[u] != clock_) {
+              reach_[u] = clock_;
+              stamp_[u] = clock_;
+              next_frontier_.push_back(u);
+            }
+      }
+      frontier_.swap(next_frontier_);
+    }
+    for (NodeId v : frontier_) {
+      t_.fan(v, fan_);
+      mark_fan(v);
     }
   }
 
