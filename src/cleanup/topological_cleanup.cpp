@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "cleanup/irregular_count.hpp"
 #include "cleanup/quad_topology.hpp"
 #include "core/edge_floor.hpp"
+#include "smooth/parallel_ranges.hpp"
 #include "smooth/ring_quality.hpp"
 
 namespace quadsplit::detail {
@@ -34,7 +37,8 @@ constexpr int kHighValenceStep = 48;
 
 class Cleanup {
  public:
-  Cleanup(WorkMesh& work, double mesh_min, const CleanupRules& rules) : t_(work), rules_(rules) {
+  Cleanup(WorkMesh& work, double mesh_min, const CleanupRules& rules, int threads)
+      : t_(work), rules_(rules), threads_(threads) {
     double m = mesh_min;
     if (m < -1.0) {
       m = 2.0;
@@ -45,22 +49,102 @@ class Cleanup {
 
   CleanupStats run(int passes) {
     CleanupStats stats;
+    const std::size_t nq = t_.work.quads.size();
+    const auto nv = static_cast<NodeId>(t_.work.size());
+    // A pass after the first tries a candidate again only if a move was
+    // accepted near it since its last try (else it would fail the same way):
+    // each try reads the state within two quads of its nodes, each move
+    // writes within one quad of its hexagon (or collapsed quad), and an
+    // accepted move stamps every node within kDirtyRadius quads of that.
+    // Skipping only what would fail again, the result is that of full passes.
+    stamp_.assign(static_cast<std::size_t>(nv), 0);
+    // Candidates a pass visits (bits, ascending; all in the first pass):
+    // the stamping also marks the candidates whose nodes it stamps, so a
+    // later pass walks only the marked ones (a superset of the stale ones).
+    todo_collapse_.assign((nq + 63) / 64, ~std::uint64_t{0});
+    todo_remove_.assign((static_cast<std::size_t>(nv) + 63) / 64, ~std::uint64_t{0});
+    todo_swap_.assign((4 * nq + 63) / 64, ~std::uint64_t{0});
+    std::vector<std::uint32_t> tried_collapse(2 * nq, 0), tried_remove(static_cast<std::size_t>(nv), 0),
+        tried_swap(4 * nq, 0);
+    auto stale = [&](std::uint32_t tried, const Quad& q) {
+      return stamp_[q[0]] > tried || stamp_[q[1]] > tried || stamp_[q[2]] > tried || stamp_[q[3]] > tried;
+    };
+    // With threads, the first pass first runs the read-only first tests of
+    // every collapse and rotation in parallel on the mesh as it is; the pass
+    // then skips a candidate that failed them unless a move was accepted near
+    // it since: the same result for every thread count. (Later passes try
+    // little beyond the stamped candidates: the parallel tests would cost more.)
+    const std::size_t chunks = chunk_count(nq, threads_, kQuadsPerThread);
+    // (An accepted move sets every bit of the quads at the nodes it stamps
+    // and of their edge neighbours: all that a candidate's first tests read.)
+    std::vector<std::uint8_t> hopeful(chunks > 1 ? nq : 0, 0);
     for (int p = 0; p < passes; ++p) {
       std::size_t changed = 0;
-      const std::size_t nq = t_.work.quads.size();
-      for (std::size_t q = 0; q < nq; ++q)
-        for (int k = 0; k < 2; ++k)
-          if (!t_.dead[q] && try_collapse(static_cast<std::int32_t>(q), k)) ++stats.collapses, ++changed;
-      const auto nv = static_cast<NodeId>(t_.work.size());
-      for (NodeId v = 0; v < nv; ++v)
-        if (t_.free[v] && t_.valence[v] == 3 && t_.corner[v] >= 0 && try_remove3(v)) ++stats.removals, ++changed;
-      for (std::size_t h = 0; h < 4 * nq; ++h) {
+      const bool first_tests = chunks > 1 && p == 0;
+      hopeful_ = first_tests ? &hopeful : nullptr;
+      if (first_tests)
+        for_chunks(nq, chunks, [&](std::size_t b, std::size_t e, std::size_t) {
+          for (std::size_t q = b; q < e; ++q) {
+            if (t_.dead[q]) continue;
+            std::uint8_t bits = 0;
+            for (int k = 0; k < 2; ++k)
+              if (collapse_hopeful(static_cast<std::int32_t>(q), k)) bits |= static_cast<std::uint8_t>(1 << k);
+            for (int k = 0; k < 4; ++k) {
+              const auto h = static_cast<std::int32_t>(4 * q) + k;
+              if (t_.twin[static_cast<std::size_t>(h)] > h && swap_hopeful(h)) bits |= static_cast<std::uint8_t>(4 << k);
+            }
+            hopeful[q] = bits;
+          }
+        });
+      auto hopeless = [&](std::size_t q, int bit) { return first_tests && !(hopeful[q] & (1 << bit)); };
+      each_marked(todo_collapse_, nq, [&](std::size_t q) {
+        for (int k = 0; k < 2; ++k) {
+          if (t_.dead[q]) continue;
+          const Quad before = t_.work.quads[q];
+          std::uint32_t& tried = tried_collapse[2 * q + static_cast<std::size_t>(k)];
+          if (p > 0 && !stale(tried, before)) continue;
+          tried = clock_;
+          if (hopeless(q, k)) continue;
+          if (try_collapse(static_cast<std::int32_t>(q), k)) {
+            ++stats.collapses, ++changed;
+            touched(before.data(), 4);
+          }
+        }
+      });
+      each_marked(todo_remove_, static_cast<std::size_t>(nv), [&](std::size_t vi) {
+        const auto v = static_cast<NodeId>(vi);
+        std::uint32_t& tried = tried_remove[vi];
+        if (p > 0 && !(stamp_[v] > tried)) return;
+        tried = clock_;
+        if (!(t_.free[v] && t_.valence[v] == 3 && t_.corner[v] >= 0)) return;
+        NodeId ring[7];
+        int n = 0;
+        ring[n++] = v;
+        if (t_.star(v, star_) && star_.size() == 3)
+          for (std::int32_t h : star_) ring[n++] = t_.to(h), ring[n++] = t_.to(QuadTopology::next(h));
+        if (try_remove3(v)) {
+          ++stats.removals, ++changed;
+          touched(ring, n);
+        }
+      });
+      each_marked(todo_swap_, 4 * nq, [&](std::size_t h) {
         const auto hh = static_cast<std::int32_t>(h);
-        if (!t_.dead[h >> 2] && t_.twin[h] > hh && try_swap(hh)) ++stats.swaps, ++changed;
-      }
+        if (t_.dead[h >> 2] || !(t_.twin[h] > hh)) return;
+        const Quad q1 = t_.work.quads[h >> 2], q2 = t_.work.quads[static_cast<std::size_t>(t_.twin[h] >> 2)];
+        std::uint32_t& tried = tried_swap[h];
+        if (p > 0 && !stale(tried, q1) && !stale(tried, q2)) return;
+        tried = clock_;
+        if (hopeless(h >> 2, 2 + static_cast<int>(h & 3))) return;
+        if (try_swap(hh)) {
+          ++stats.swaps, ++changed;
+          const NodeId hex[8] = {q1[0], q1[1], q1[2], q1[3], q2[0], q2[1], q2[2], q2[3]};
+          touched(hex, 8);
+        }
+      });
       ++stats.passes;
       if (changed == 0) break;
     }
+    hopeful_ = nullptr;
     std::vector<Quad>& quads = t_.work.quads;
     std::size_t w = 0;
     for (std::size_t q = 0; q < quads.size(); ++q)
@@ -72,6 +156,8 @@ class Cleanup {
  private:
   QuadTopology t_;
   CleanupRules rules_;
+  int threads_ = 1;
+  static constexpr std::size_t kQuadsPerThread = 50000;  // below this a thread costs more than it saves
   double floor_ = kFloor;
 
   // Irregular nodes first (the share users see), then how far they are from 4.
@@ -81,6 +167,82 @@ class Cleanup {
            (high > 0 && valence > high ? kHighValenceStep * (valence - high) : 0);
   }
   std::vector<std::int32_t> star_, star2_, around_, polish_quads_;
+  // Accepted moves so far, and per node the count when one was accepted near it.
+  static constexpr int kDirtyRadius = 3;
+  std::uint32_t clock_ = 0;
+  std::vector<std::uint32_t> stamp_, reach_;
+  std::vector<NodeId> frontier_, next_frontier_;
+  std::vector<std::uint64_t> todo_collapse_, todo_remove_, todo_swap_;
+  std::vector<std::uint8_t>* hopeful_ = nullptr;  // the pass's first-test bits, when run in parallel
+  std::vector<std::int32_t> fan_;
+
+  // An accepted move around `seeds` (the nodes of its quads before the
+  // move): stamps the nodes within kDirtyRadius quads of them.
+  void touched(const NodeId* seeds, int n) {
+    ++clock_;
+    if (reach_.size() != stamp_.size()) reach_.assign(stamp_.size(), 0);
+    auto mark = [](std::vector<std::uint64_t>& bits, std::size_t i) { bits[i >> 6] |= std::uint64_t{1} << (i & 63); };
+    // Marks the candidates of stamped node v, whose quads are in fan_.
+    auto mark_fan = [&](NodeId v) {
+      mark(todo_remove_, static_cast<std::size_t>(v));
+      for (std::int32_t h : fan_) {
+        const std::int32_t q = h >> 2;
+        mark(todo_collapse_, static_cast<std::size_t>(q));
+        if (hopeful_) (*hopeful_)[static_cast<std::size_t>(q)] = 0xff;
+        for (int k = 0; k < 4; ++k) {
+          mark(todo_swap_, static_cast<std::size_t>(4 * q + k));
+          const std::int32_t tw = t_.twin[static_cast<std::size_t>(4 * q + k)];
+          if (tw < 0) continue;
+          mark(todo_swap_, static_cast<std::size_t>(tw));
+          if (hopeful_) (*hopeful_)[static_cast<std::size_t>(tw >> 2)] = 0xff;
+        }
+      }
+    };
+    frontier_.clear();
+    for (int i = 0; i < n; ++i)
+      if (reach_[seeds[i]] != clock_) reach_[seeds[i]] = clock_, frontier_.push_back(seeds[i]);
+    for (NodeId v : frontier_) stamp_[v] = clock_;
+    for (int r = 0; r < kDirtyRadius; ++r) {
+      next_frontier_.clear();
+      for (NodeId v : frontier_) {
+        t_.fan(v, fan_);
+        mark_fan(v);
+        for (std::int32_t h : fan_)
+          for (NodeId u : t_.work.quads[h >> 2])
+            if (reach_[u] != clock_) {
+              reach_[u] = clock_;
+              stamp_[u] = clock_;
+              next_frontier_.push_back(u);
+            }
+      }
+      frontier_.swap(next_frontier_);
+    }
+    for (NodeId v : frontier_) {
+      t_.fan(v, fan_);
+      mark_fan(v);
+    }
+  }
+
+  // Calls f(i) for the marked i < n in ascending order, unmarking each
+  // first; an i marked during the walk is visited in it if it lies ahead,
+  // else left for the next walk.
+  template <class F>
+  static void each_marked(std::vector<std::uint64_t>& bits, std::size_t n, F&& f) {
+    std::size_t i = 0;
+    while (i < n) {
+      std::size_t w = i >> 6;
+      std::uint64_t word = bits[w] & (~std::uint64_t{0} << (i & 63));
+      while (word == 0) {
+        if (++w >= bits.size()) return;
+        word = bits[w];
+      }
+      const std::size_t j = (w << 6) + static_cast<std::size_t>(std::countr_zero(word));
+      if (j >= n) return;
+      bits[w] &= ~(std::uint64_t{1} << (j & 63));
+      f(j);
+      i = j + 1;
+    }
+  }
 
   double quality(const Quad& q) const {
     const auto& p = t_.work.pts;
@@ -384,6 +546,42 @@ class Cleanup {
     return false;
   }
 
+  // The read-only first tests of try_collapse / try_swap (keep them the
+  // same): false means that try would return false before changing anything.
+  bool collapse_hopeful(std::int32_t q, int k) const {
+    const Quad& quad = t_.work.quads[q];
+    const NodeId a = quad[k], b = quad[k + 1], c = quad[(k + 2) % 4], d = quad[(k + 3) % 4];
+    if (!usable(a) || !usable(b) || !usable(c) || !usable(d)) return false;
+    if (t_.valence[a] != 3 || t_.valence[c] != 3 || t_.valence[b] < 4 || t_.valence[d] < 4) return false;
+    return irregularity(3) + irregularity(3) + irregularity(t_.valence[b]) + irregularity(t_.valence[d]) -
+               irregularity(4) - irregularity(t_.valence[b] - 1) - irregularity(t_.valence[d] - 1) >
+           0;
+  }
+  bool swap_hopeful(std::int32_t h) const {
+    const std::int32_t tw = t_.twin[h];
+    const std::int32_t q1 = h >> 2, q2 = tw >> 2;
+    if (q1 == q2 || t_.dead[q2]) return false;
+    const int k1 = h & 3, k2 = tw & 3;
+    const Quad& Q1 = t_.work.quads[q1];
+    const Quad& Q2 = t_.work.quads[q2];
+    const NodeId a = Q1[k1], b = Q1[(k1 + 1) % 4];
+    if (t_.work.fixed[a] && t_.work.fixed[b]) return false;
+    if (!may_lose(a) || !may_lose(b)) return false;
+    const std::array<NodeId, 6> H = {b, Q1[(k1 + 2) % 4], Q1[(k1 + 3) % 4], a, Q2[(k2 + 2) % 4], Q2[(k2 + 3) % 4]};
+    bool at_boundary = false;
+    for (NodeId v : H) at_boundary = at_boundary || !t_.free[v];
+    const double base = cost(a, t_.valence[a] - 1) - cost(a, t_.valence[a]) + cost(b, t_.valence[b] - 1) -
+                        cost(b, t_.valence[b]);
+    for (int s = 1; s <= 2; ++s) {
+      const NodeId x = H[s], y = H[s + 3];
+      if (t_.corner[x] < 0 || t_.corner[y] < 0) continue;
+      const double gain = -(base + cost(x, t_.valence[x] + 1) - cost(x, t_.valence[x]) + cost(y, t_.valence[y] + 1) -
+                            cost(y, t_.valence[y]));
+      if (gain >= 0.0 || (at_boundary && gain >= -kRescueCost)) return true;
+    }
+    return false;
+  }
+
   bool try_swap(std::int32_t h) {
     const std::int32_t tw = t_.twin[h];
     const std::int32_t q1 = h >> 2, q2 = tw >> 2;
@@ -490,7 +688,7 @@ CleanupStats topological_cleanup(WorkMesh& work, int passes, double mesh_min, co
   // Every move needs an irregular free node; without one (a structured
   // mesh) one counting pass is all it costs.
   if (!any_irregular_free_node(work, threads)) return {};
-  Cleanup c(work, mesh_min, rules);
+  Cleanup c(work, mesh_min, rules, threads);
   return c.run(passes);
 }
 

@@ -13,7 +13,7 @@ namespace quadsplit::detail {
 namespace {
 
 constexpr std::size_t kQuadsPerThread = 50000;  // below these a thread costs more than it saves
-constexpr std::size_t kNodesPerThread = 2000;
+constexpr std::size_t kNodesPerThread = 20000;  // seam nodes of a colour scanned per thread
 
 constexpr double kDirs[8][2] = {{1, 0},  {0.7071067811865476, 0.7071067811865476},   {0, 1},
                                 {-0.7071067811865476, 0.7071067811865476},           {-1, 0},
@@ -32,18 +32,19 @@ OptimizeStats optimize_worst_quality(WorkMesh& work, const NodeRings& rings, int
   const std::size_t nq = work.quads.size();
   const std::size_t max_chunks = chunk_count(std::size_t{1} << 40, threads, 1);
   struct Scratch {
-    std::vector<double> trial, best_trial;
-    std::vector<NodeId> found;  // candidates found in this range of quads
+    std::vector<double> trial, best_trial, d2;
+    std::vector<RingCorner> corners;
+    std::size_t found = 0;  // candidates this range of quads marked first
     std::size_t moves = 0;
   };
   std::vector<Scratch> scratch(max_chunks);
   for (Scratch& sc : scratch) {
     sc.trial.resize(static_cast<std::size_t>(rings.max_ring));
     sc.best_trial.resize(sc.trial.size());
+    sc.d2.resize(sc.trial.size());
+    sc.corners.resize(sc.trial.size());
   }
   std::vector<int> mark(work.size(), -1);  // sweep that made the node a candidate
-  std::vector<NodeId> candidates, by_colour;
-  std::vector<std::int32_t> colour_at(static_cast<std::size_t>(rings.colours()) + 1);
   // Sweep in which a node's ring last changed: a node whose ring did not
   // change since its last search would find the same (no) move again.
   std::vector<int> changed(work.size(), 0);
@@ -53,10 +54,16 @@ OptimizeStats optimize_worst_quality(WorkMesh& work, const NodeRings& rings, int
     const double cached = cached_ring_quality(rings, sj, v);
     if (cached < 0.0 || cached >= target) return;
     const Point start = work.pts[v];
-    double best = ring_moving_quality(work, rings, v, start, sc.best_trial.data());
+    const std::int32_t ring = rings.end(v) - rings.begin(v);
+    RingCorner* corners = sc.corners.data();
+    double* d2 = sc.d2.data();
+    ring_corners(work, rings, v, corners);
+    const double h2 = ring_edges2(corners, ring, start, d2);
+    std::int32_t limiting = 0, trial_limiting = 0;  // the slot of the worst moving corner at best_pos
+    double best =
+        ring_quality_at<true>(work, rings, v, corners, d2, start, sc.best_trial.data(), -INFINITY, 0, &limiting);
     if (best < 0.0) return;
     Point best_pos = start;
-    const double h2 = shortest_edge2(work, rings, v, start);
     const double h = std::sqrt(h2);
     // The mean at the node's first search: a floor that moved with the
     // edges would let them shrink by the fraction again at every sweep.
@@ -70,10 +77,12 @@ OptimizeStats optimize_worst_quality(WorkMesh& work, const NodeRings& rings, int
         const Point centre = best_pos;
         for (const auto& d : kDirs) {
           const Point p{centre.x + step * d[0], centre.y + step * d[1]};
-          if (shortest_edge2(work, rings, v, p) < floor2) continue;
-          const double q = ring_moving_quality(work, rings, v, p, sc.trial.data(), best + 1e-9);
+          if (ring_edges2(corners, ring, p, d2) < floor2) continue;
+          const double q = ring_quality_at<true>(work, rings, v, corners, d2, p, sc.trial.data(), best + 1e-9, limiting,
+                                                 &trial_limiting);
           if (q > best + 1e-9) {
             best = q;
+            limiting = trial_limiting;
             best_pos = p;
             sc.best_trial.swap(sc.trial);
             improved = true;
@@ -94,57 +103,45 @@ OptimizeStats optimize_worst_quality(WorkMesh& work, const NodeRings& rings, int
     ++sc.moves;
   };
   for (int s = 0; s < sweeps; ++s) {
-    // The movable nodes of the quads below target whose ring changed since
-    // their last search; a node is listed by the first range that sees it.
+    // Marks (mark = s) the movable nodes of the quads below target whose
+    // ring changed since their last search; each range counts the nodes it
+    // marked first.
     parallel_ranges(nq, threads, kQuadsPerThread, [&](std::size_t b, std::size_t e, std::size_t chunk) {
-      std::vector<NodeId>& found = scratch[chunk].found;
-      found.clear();
+      std::size_t found = 0;
       for (std::size_t k = b; k < e; ++k) {
         if (!(sj[k] < target)) continue;
         for (NodeId v : work.quads[k]) {
           if (!rings.movable[v] || changed[v] < s) continue;
           std::atomic_ref<int> m(mark[v]);
-          if (m.load(std::memory_order_relaxed) != s && m.exchange(s, std::memory_order_relaxed) != s) found.push_back(v);
+          if (m.load(std::memory_order_relaxed) != s && m.exchange(s, std::memory_order_relaxed) != s) ++found;
         }
       }
+      scratch[chunk].found = found;
     });
-    candidates.clear();
-    for (const Scratch& sc : scratch) candidates.insert(candidates.end(), sc.found.begin(), sc.found.end());
-    if (candidates.empty()) {
+    std::size_t candidates = 0;
+    for (Scratch& sc : scratch) candidates += sc.found, sc.found = 0;
+    if (candidates == 0) {
       ++stats.sweeps;
       break;
     }
-    // Inner candidates block by block (blocks in parallel, each in node
-    // order), then seam candidates colour by colour: the result depends on
-    // neither quad order nor threads.
-    std::sort(candidates.begin(), candidates.end());
-    std::fill(colour_at.begin(), colour_at.end(), 0);
-    for (NodeId v : candidates)
-      if (rings.colour[v] >= 0) ++colour_at[rings.colour[v] + 1];
-    for (std::size_t c = 0; c + 1 < colour_at.size(); ++c) colour_at[c + 1] += colour_at[c];
-    by_colour.resize(static_cast<std::size_t>(colour_at.back()));
-    {
-      std::vector<std::int32_t> at(colour_at.begin(), colour_at.end() - 1);
-      for (NodeId v : candidates)
-        if (rings.colour[v] >= 0) by_colour[at[rings.colour[v]]++] = v;
-    }
-    std::size_t inner = 0;  // the inner candidates, ascending, to the front
-    for (std::size_t i = 0; i < candidates.size(); ++i)
-      if (rings.colour[candidates[i]] < 0) candidates[inner++] = candidates[i];
+    // The marked inner nodes block by block (blocks in parallel, each in
+    // node order), then the marked seam nodes colour by colour: the result
+    // depends on neither quad order nor threads. (Scanning the blocks' and
+    // colours' node lists, which are ascending, needs no sort.)
     std::size_t moved_before = 0;
     for (const Scratch& sc : scratch) moved_before += sc.moves;
-    const auto inner_end = candidates.begin() + static_cast<std::ptrdiff_t>(inner);
     for_each_item(rings.blocks(), chunk_count(rings.blocks(), threads, 1), [&](std::size_t block, std::size_t worker) {
-      const auto lo = static_cast<NodeId>(block) * NodeRings::kBlockNodes;
-      const auto first = std::lower_bound(candidates.begin(), inner_end, lo);
-      const auto last = std::lower_bound(first, inner_end, lo + NodeRings::kBlockNodes);
-      for (auto it = first; it != last; ++it) search(*it, s, scratch[worker]);
+      for (std::int32_t i = rings.inner_start[block]; i < rings.inner_start[block + 1]; ++i) {
+        const NodeId v = rings.inner_nodes[static_cast<std::size_t>(i)];
+        if (mark[v] == s) search(v, s, scratch[worker]);
+      }
     });
     for (int c = 0; c < rings.colours(); ++c) {
-      const NodeId* nodes = by_colour.data() + colour_at[c];
-      const auto n = static_cast<std::size_t>(colour_at[c + 1] - colour_at[c]);
+      const NodeId* nodes = rings.colour_nodes.data() + rings.colour_start[c];
+      const auto n = static_cast<std::size_t>(rings.colour_start[c + 1] - rings.colour_start[c]);
       parallel_ranges(n, threads, kNodesPerThread, [&](std::size_t b, std::size_t e, std::size_t chunk) {
-        for (std::size_t i = b; i < e; ++i) search(nodes[i], s, scratch[chunk]);
+        for (std::size_t i = b; i < e; ++i)
+          if (mark[nodes[i]] == s) search(nodes[i], s, scratch[chunk]);
       });
     }
     std::size_t moved_after = 0;
