@@ -47,6 +47,7 @@ quadsplit_test(test_split_speed test_split_speed.cpp support/domain_generator.cp
 quadsplit_test(test_quality_stages test_quality_stages.cpp)
 quadsplit_test(test_boundary_cleanup test_boundary_cleanup.cpp)
 quadsplit_test(test_best_of_stages test_best_of_stages.cpp)
+quadsplit_test(test_pair_moves test_pair_moves.cpp)
 quadsplit_test(test_parallel_smoothing test_parallel_smoothing.cpp)
 target_compile_definitions(test_quality_stages PRIVATE QUADSPLIT_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
 quadsplit_test(test_resource_limits test_resource_limits.cpp)

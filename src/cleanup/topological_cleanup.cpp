@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cleanup/irregular_count.hpp"
+#include "cleanup/pair_moves.hpp"
 #include "cleanup/quad_topology.hpp"
 #include "core/edge_floor.hpp"
 #include "smooth/ring_quality.hpp"
@@ -57,6 +58,10 @@ class Cleanup {
       for (std::size_t h = 0; h < 4 * nq; ++h) {
         const auto hh = static_cast<std::int32_t>(h);
         if (!t_.dead[h >> 2] && t_.twin[h] > hh && try_swap(hh)) ++stats.swaps, ++changed;
+      }
+      if (rules_.pair_moves) {  // src/cleanup/pair_moves.hpp; a pair counts as two rotations too
+        const std::size_t pairs = pair_moves_pass(t_, [this](NodeId v, std::int32_t c) { return cost(v, c); }, floor_).pairs;
+        stats.pairs += pairs, stats.swaps += 2 * pairs, changed += pairs;
       }
       ++stats.passes;
       if (changed == 0) break;

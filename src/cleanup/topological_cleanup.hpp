@@ -12,6 +12,7 @@ struct CleanupStats {
   std::size_t collapses = 0;  ///< quads removed between two valence-3 nodes
   std::size_t swaps = 0;      ///< edges rotated inside their two quads
   std::size_t removals = 0;   ///< valence-3 interior nodes removed (their three quads become two)
+  std::size_t pairs = 0;      ///< pair moves (two rotations made together; also counted in swaps)
   int passes = 0;
 };
 
@@ -21,6 +22,8 @@ struct CleanupRules {
   /// If > 0: every quad above this valence at a free node costs 48 more, so
   /// no move piles quads onto one interior node.
   int high_valence_above = 0;
+  /// Pair moves (src/cleanup/pair_moves.hpp) after the rotations of each pass.
+  bool pair_moves = true;
 };
 
 /// Up to `passes` passes over the mesh, each in quad order:

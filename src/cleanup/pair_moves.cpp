@@ -1,0 +1,330 @@
+#include "cleanup/pair_moves.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "core/edge_floor.hpp"
+#include "smooth/ring_quality.hpp"
+
+namespace quadsplit::detail {
+namespace {
+
+constexpr int kRelaxSteps = 4;  // as the single moves (topological_cleanup.cpp)
+
+// One edge rotation: half-edge h (a -> b) of quad h / 4, its twin in the
+// other quad; the hexagon b, c, d, a, e, f of the two quads (counter-
+// clockwise) gets the diagonal H[s] - H[s + 3] (s = 1 or 2) instead of a-b.
+struct Rotation {
+  std::int32_t h = -1;
+  int s = 0;
+  std::int32_t q1 = -1, q2 = -1;
+  std::array<NodeId, 6> H{};
+  NodeId a = -1, b = -1, x = -1, y = -1;
+};
+
+class PairMoves {
+ public:
+  PairMoves(QuadTopology& t, const NodeCost& cost, double floor) : t_(t), cost_(cost), floor_(floor) {}
+
+  PairMoveStats pass() {
+    PairMoveStats stats;
+    const std::size_t nq = t_.work.quads.size();
+    for (std::size_t h = 0; h < 4 * nq; ++h) {
+      const auto hh = static_cast<std::int32_t>(h);
+      if (t_.dead[h >> 2] || t_.twin[h] <= hh) continue;
+      for (int s = 1; s <= 2; ++s)
+        if (try_pair(hh, s)) {
+          ++stats.pairs;
+          break;
+        }
+    }
+    return stats;
+  }
+
+ private:
+  QuadTopology& t_;
+  const NodeCost& cost_;
+  double floor_;
+  std::vector<std::int32_t> fan_, star_, quads_, edges_, polish_quads_;
+
+  bool usable(NodeId v) const { return t_.free[v] && t_.corner[v] >= 0; }
+  double quality(const Quad& q) const {
+    const auto& p = t_.work.pts;
+    return checked_quad_quality(p[q[0]], p[q[1]], p[q[2]], p[q[3]], t_.work.clearance);
+  }
+  // A free node of valence 4 is at its lowest cost: the common case, decided without the cost function.
+  double cost(NodeId v, std::int32_t c) const { return t_.free[v] && c == 4 ? 0.0 : cost_(v, c); }
+  int irregular(NodeId v, std::int32_t c) const { return t_.free[v] && c != 4 ? 1 : 0; }
+  bool may_lose(NodeId v) const {
+    if (t_.corner[v] < 0) return false;
+    return t_.free[v] ? t_.valence[v] >= 4 : t_.valence[v] >= 2;
+  }
+  bool has_edge_any(NodeId x, NodeId y) {
+    t_.fan(x, fan_);
+    for (std::int32_t h : fan_)
+      if (t_.to(h) == y || t_.from(QuadTopology::prev(h)) == y) return true;
+    return false;
+  }
+
+  // The rotation's nodes (no checks but that both quads are live and distinct).
+  bool locate(std::int32_t h, int s, Rotation& r) const {
+    const std::int32_t tw = t_.twin[h];
+    if (tw < 0) return false;
+    r.h = h;
+    r.s = s;
+    r.q1 = h >> 2;
+    r.q2 = tw >> 2;
+    if (r.q1 == r.q2 || t_.dead[r.q1] || t_.dead[r.q2]) return false;
+    const int k1 = h & 3, k2 = tw & 3;
+    const Quad &Q1 = t_.work.quads[r.q1], &Q2 = t_.work.quads[r.q2];
+    r.a = Q1[k1];
+    r.b = Q1[(k1 + 1) & 3];
+    r.H = {r.b, Q1[(k1 + 2) & 3], Q1[(k1 + 3) & 3], r.a, Q2[(k2 + 2) & 3], Q2[(k2 + 3) & 3]};
+    r.x = r.H[s];
+    r.y = r.H[s + 3];
+    return true;
+  }
+  // Summed cost change of the four nodes (negative: better).
+  double delta(const Rotation& r) const {
+    const auto va = t_.valence[r.a], vb = t_.valence[r.b], vx = t_.valence[r.x], vy = t_.valence[r.y];
+    return cost(r.a, va - 1) - cost(r.a, va) + cost(r.b, vb - 1) - cost(r.b, vb) + cost(r.x, vx + 1) -
+           cost(r.x, vx) + cost(r.y, vy + 1) - cost(r.y, vy);
+  }
+  int more_irregular(const Rotation& r) const {
+    const auto va = t_.valence[r.a], vb = t_.valence[r.b], vx = t_.valence[r.x], vy = t_.valence[r.y];
+    return irregular(r.a, va - 1) - irregular(r.a, va) + irregular(r.b, vb - 1) - irregular(r.b, vb) +
+           irregular(r.x, vx + 1) - irregular(r.x, vx) + irregular(r.y, vy + 1) - irregular(r.y, vy);
+  }
+  // The rotation lowers the cost of at least one of its nodes (else it cannot start a pair worth making).
+  bool helps_one(const Rotation& r) const {
+    const auto lower = [&](NodeId v, int d) {
+      const auto c = t_.valence[v];
+      if (t_.free[v] && c == 4) return false;
+      return cost_(v, c + d) < cost_(v, c);
+    };
+    return lower(r.a, -1) || lower(r.b, -1) || lower(r.x, 1) || lower(r.y, 1);
+  }
+  // The topological rules of a single rotation (topological_cleanup.cpp, try_swap).
+  bool allowed(const Rotation& r) {
+    if (t_.work.fixed[r.a] && t_.work.fixed[r.b]) return false;  // may be a leader edge
+    if (!may_lose(r.a) || !may_lose(r.b)) return false;
+    if (t_.corner[r.x] < 0 || t_.corner[r.y] < 0) return false;
+    for (int i = 0; i < 6; ++i)
+      for (int j = i + 1; j < 6; ++j)
+        if (r.H[i] == r.H[j]) return false;
+    if (t_.work.fixed[r.x] && t_.work.fixed[r.y]) return false;
+    return !has_edge_any(r.x, r.y);
+  }
+  // Rewrites the two quads with the new diagonal (as write_hexagon in topological_cleanup.cpp).
+  void apply(const Rotation& r) {
+    const int k1 = r.h & 3, k2 = t_.twin[r.h] & 3;
+    std::array<std::int32_t, 6> ext{};
+    ext[0] = t_.twin[4 * r.q1 + ((k1 + 1) & 3)];
+    ext[1] = t_.twin[4 * r.q1 + ((k1 + 2) & 3)];
+    ext[2] = t_.twin[4 * r.q1 + ((k1 + 3) & 3)];
+    ext[3] = t_.twin[4 * r.q2 + ((k2 + 1) & 3)];
+    ext[4] = t_.twin[4 * r.q2 + ((k2 + 2) & 3)];
+    ext[5] = t_.twin[4 * r.q2 + ((k2 + 3) & 3)];
+    const int s = r.s;
+    const std::int32_t qa = r.q1, qb = r.q2;
+    for (int i = 0; i < 4; ++i) {
+      t_.set_corner(qa, i, r.H[(s + i) % 6]);
+      t_.set_corner(qb, i, r.H[(s + 3 + i) % 6]);
+    }
+    for (int i = 0; i < 3; ++i) {
+      const std::int32_t ea = ext[(s + i) % 6], eb = ext[(s + 3 + i) % 6];
+      t_.set_twin(4 * qa + i, ea);
+      if (ea >= 0) t_.set_twin(ea, 4 * qa + i);
+      t_.set_twin(4 * qb + i, eb);
+      if (eb >= 0) t_.set_twin(eb, 4 * qb + i);
+    }
+    t_.set_twin(4 * qa + 3, 4 * qb + 3);
+    t_.set_twin(4 * qb + 3, 4 * qa + 3);
+    for (int i = 0; i < 4; ++i) {
+      t_.set_node_corner(r.H[(s + i) % 6], 4 * qa + i);
+      if (i > 0) t_.set_node_corner(r.H[(s + 3 + i) % 6], 4 * qb + i);
+    }
+    t_.set_valence(r.a, t_.valence[r.a] - 1);
+    t_.set_valence(r.b, t_.valence[r.b] - 1);
+    t_.set_valence(r.x, t_.valence[r.x] + 1);
+    t_.set_valence(r.y, t_.valence[r.y] + 1);
+  }
+
+  // Worst quality over the quads around the free nodes and the listed quads (-1 if one is invalid).
+  double worst(const std::vector<NodeId>& nodes, const std::array<std::int32_t, 4>& extra) {
+    quads_.assign(extra.begin(), extra.end());
+    for (NodeId v : nodes)
+      if (t_.star(v, star_))
+        for (std::int32_t h : star_) quads_.push_back(h >> 2);
+    std::sort(quads_.begin(), quads_.end());
+    quads_.erase(std::unique(quads_.begin(), quads_.end()), quads_.end());
+    double m = 2.0;
+    for (std::int32_t q : quads_) {
+      const double s = quality(t_.work.quads[q]);
+      if (s < 0.0) return -1.0;
+      m = std::min(m, s);
+    }
+    return m;
+  }
+
+  void relax(const std::vector<NodeId>& nodes) {
+    for (int it = 0; it < kRelaxSteps; ++it)
+      for (NodeId v : nodes) {
+        if (!t_.star(v, star_) || star_.empty()) continue;
+        double sx = 0, sy = 0;
+        for (std::int32_t h : star_) {
+          const Point& p = t_.work.pts[t_.to(h)];
+          sx += p.x;
+          sy += p.y;
+        }
+        const double k = static_cast<double>(star_.size());
+        t_.set_point(v, {sx / k, sy / k});
+      }
+  }
+
+  // Pattern search on the free nodes (as polish in topological_cleanup.cpp, with the edge floor).
+  void polish(const std::vector<NodeId>& nodes) {
+    static constexpr double kDir[8][2] = {{1, 0}, {0.7071, 0.7071}, {0, 1}, {-0.7071, 0.7071},
+                                          {-1, 0}, {-0.7071, -0.7071}, {0, -1}, {0.7071, -0.7071}};
+    for (int round = 0; round < 2; ++round)
+      for (NodeId v : nodes) {
+        if (!t_.star(v, star_) || star_.empty()) continue;
+        polish_quads_.clear();
+        double h = INFINITY, mean = 0.0;
+        const Point p0 = t_.work.pts[v];
+        for (std::int32_t e : star_) {
+          polish_quads_.push_back(e >> 2);
+          const Point& q = t_.work.pts[t_.to(e)];
+          const double l = std::hypot(q.x - p0.x, q.y - p0.y);
+          h = std::min(h, l);
+          mean += l / static_cast<double>(star_.size());
+        }
+        const double edge_floor = std::min(h, kMinEdgeFraction * mean);
+        const auto too_short = [&](const Point& p) {
+          for (std::int32_t e : star_) {
+            const Point& q = t_.work.pts[t_.to(e)];
+            if ((q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y) < edge_floor * edge_floor) return true;
+          }
+          return false;
+        };
+        const auto worst_here = [&]() {
+          double m = 2.0;
+          for (std::int32_t q : polish_quads_) m = std::min(m, quality(t_.work.quads[q]));
+          return m;
+        };
+        double best = worst_here();
+        Point best_p = p0;
+        for (double step = 0.25 * h; step > 0.02 * h; step *= 0.5)
+          for (int walk = 0; walk < 3; ++walk) {
+            bool improved = false;
+            const Point c = best_p;
+            for (const auto& d : kDir) {
+              const Point p{c.x + step * d[0], c.y + step * d[1]};
+              if (too_short(p)) continue;
+              t_.work.pts[v] = p;
+              const double q = worst_here();
+              if (q > best + 1e-9) best = q, best_p = p, improved = true;
+            }
+            t_.work.pts[v] = p0;
+            if (!improved) break;
+          }
+        if (!(best_p == p0)) t_.set_point(v, best_p);
+      }
+  }
+
+  // The best second rotation after r1 (applied): the lowest total cost change below zero
+  // that adds no irregular free node.
+  bool best_second(const Rotation& r1, double d1, int i1, std::int32_t& h2, int& s2) {
+    edges_.clear();
+    for (NodeId v : {r1.a, r1.b, r1.x, r1.y}) {
+      t_.fan(v, fan_);
+      for (std::int32_t h : fan_)
+        for (int k = 0; k < 4; ++k) {
+          const std::int32_t e = (h & ~3) | k, tw = t_.twin[e];
+          if (tw >= 0) edges_.push_back(std::min(e, tw));
+        }
+    }
+    std::sort(edges_.begin(), edges_.end());
+    edges_.erase(std::unique(edges_.begin(), edges_.end()), edges_.end());
+    const std::int32_t diagonal = std::min(4 * r1.q1 + 3, 4 * r1.q2 + 3);  // r1 again: a single rotation
+    double best = -1e-9;
+    bool found = false;
+    for (std::int32_t e : edges_) {
+      if (e == diagonal) continue;
+      for (int s = 1; s <= 2; ++s) {
+        Rotation r2;
+        if (!locate(e, s, r2)) continue;
+        if (t_.corner[r2.x] < 0 || t_.corner[r2.y] < 0) continue;
+        const double total = d1 + delta(r2);
+        if (!(total < best) || i1 + more_irregular(r2) > 0) continue;
+        if (!allowed(r2)) continue;
+        best = total;
+        h2 = e;
+        s2 = s;
+        found = true;
+      }
+    }
+    return found;
+  }
+
+  static void add_free(const QuadTopology& t, const Rotation& r, std::vector<NodeId>& out) {
+    for (NodeId v : r.H)
+      if (t.free[v] && t.corner[v] >= 0 && std::find(out.begin(), out.end(), v) == out.end()) out.push_back(v);
+  }
+
+  bool try_pair(std::int32_t h, int s) {
+    Rotation r1;
+    if (!locate(h, s, r1) || t_.corner[r1.x] < 0 || t_.corner[r1.y] < 0 || !helps_one(r1)) return false;
+    if (!allowed(r1)) return false;
+    const double d1 = delta(r1);
+    const int i1 = more_irregular(r1);
+    const std::size_t mark = t_.mark();
+    apply(r1);
+    std::int32_t h2 = -1;
+    int s2 = 0;
+    const bool found = best_second(r1, d1, i1, h2, s2);
+    Rotation r2;
+    std::vector<NodeId> nodes;
+    if (found) {
+      locate(h2, s2, r2);
+      add_free(t_, r1, nodes);
+      add_free(t_, r2, nodes);
+    }
+    t_.undo_to(mark);
+    if (!found) return false;
+    const std::array<std::int32_t, 4> rewritten = {r1.q1, r1.q2, r2.q1, r2.q2};
+    const double before = worst(nodes, rewritten);
+    if (before < 0.0) return false;
+    apply(r1);
+    Rotation again;
+    if (!locate(h2, s2, again) || again.H != r2.H) {  // cannot happen: the same edits as above
+      t_.undo_to(mark);
+      return false;
+    }
+    apply(again);
+    relax(nodes);
+    const auto ok = [&](double after) { return after > 0.0 && after >= std::min(before, floor_); };
+    double after = worst(nodes, rewritten);
+    if (!ok(after) && !nodes.empty()) {
+      polish(nodes);
+      after = worst(nodes, rewritten);
+    }
+    if (ok(after)) {
+      t_.forget();
+      return true;
+    }
+    t_.undo_to(mark);
+    return false;
+  }
+};
+
+}  // namespace
+
+PairMoveStats pair_moves_pass(QuadTopology& t, const NodeCost& cost, double floor) {
+  PairMoves moves(t, cost, floor);
+  return moves.pass();
+}
+
+}  // namespace quadsplit::detail
