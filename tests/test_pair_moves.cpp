@@ -82,7 +82,9 @@ TEST(PairMoves, UndoTwoRotationsNoSingleMoveCanUndo) {
   EXPECT_EQ(count_irregular(single).irregular, 3u);
 
   WorkMesh w = start;
-  const CleanupStats s = topological_cleanup(w);
+  CleanupRules on;
+  on.pair_moves = true;
+  const CleanupStats s = topological_cleanup(w, 3, -2.0, on);
   EXPECT_GE(s.pairs, 1u);
   EXPECT_GE(s.swaps, 2 * s.pairs);
   EXPECT_EQ(count_irregular(w).irregular, 0u);

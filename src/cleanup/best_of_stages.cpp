@@ -55,7 +55,7 @@ void run_variant_stages(Run& run, const CleanupRules& rules, const MeshOptions& 
   cleanup.name = "cleanup";
   cleanup.min_sj_before = min_scaled_jacobian(run.work, 1);
   const CleanupStats s = topological_cleanup(run.work, 3, cleanup.min_sj_before, rules);
-  cleanup.moves = s.collapses + s.swaps + s.removals;
+  cleanup.moves = s.collapses + s.swaps + s.removals;  // a pair move is two swaps
   cleanup.min_sj_after = min_scaled_jacobian(run.work, 1);
   cleanup.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   MeshOptions rest = options;
@@ -86,10 +86,15 @@ std::vector<StageReport> improve_quality_best_of(WorkMesh& work, const MeshOptio
   // The alternatives: quads piled onto an interior node above valence 5
   // (or 4) made expensive. (Without the boundary moves at all never won on
   // the development cases: up to 50 % more irregular nodes.)
-  CleanupRules rules[2];
+  // With the pair moves (src/cleanup/pair_moves.hpp), alone and with the
+  // valence-5 rule: fewer irregular nodes, taken where the final mesh is no worse.
+  CleanupRules rules[4];
   rules[0].high_valence_above = 5;
   rules[1].high_valence_above = 4;
-  std::vector<Run> runs(2);
+  rules[2].pair_moves = true;
+  rules[3].pair_moves = true;
+  rules[3].high_valence_above = 5;
+  std::vector<Run> runs(4);
   for (Run& r : runs) r.work = work;
   // The variants run beside the default stages when threads are allowed;
   // each run is deterministic and the choice below is in a fixed order, so

@@ -12,6 +12,10 @@ namespace quadsplit::detail {
 namespace {
 
 constexpr int kRelaxSteps = 4;  // as the single moves (topological_cleanup.cpp)
+// Second rotations tried with the guard per first rotation, the cheapest first.
+constexpr std::size_t kMaxSeconds = 3;
+// A pair never gives a free node more quads than this.
+constexpr std::int32_t kMaxValence = 5;
 
 // One edge rotation: half-edge h (a -> b) of quad h / 4, its twin in the
 // other quad; the hexagon b, c, d, a, e, f of the two quads (counter-
@@ -48,6 +52,13 @@ class PairMoves {
   const NodeCost& cost_;
   double floor_;
   std::vector<std::int32_t> fan_, star_, quads_, edges_, polish_quads_;
+  struct Second {
+    double total;
+    std::int32_t h;
+    int s;
+    Rotation r2;
+  };
+  std::vector<Second> seconds_;
 
   bool usable(NodeId v) const { return t_.free[v] && t_.corner[v] >= 0; }
   double quality(const Quad& q) const {
@@ -111,6 +122,8 @@ class PairMoves {
     if (t_.work.fixed[r.a] && t_.work.fixed[r.b]) return false;  // may be a leader edge
     if (!may_lose(r.a) || !may_lose(r.b)) return false;
     if (t_.corner[r.x] < 0 || t_.corner[r.y] < 0) return false;
+    // No free node above valence 5: its quads could not all be good (7 quads: mean angle 51 degrees).
+    if ((t_.free[r.x] && t_.valence[r.x] >= kMaxValence) || (t_.free[r.y] && t_.valence[r.y] >= kMaxValence)) return false;
     for (int i = 0; i < 6; ++i)
       for (int j = i + 1; j < 6; ++j)
         if (r.H[i] == r.H[j]) return false;
@@ -234,10 +247,11 @@ class PairMoves {
       }
   }
 
-  // The best second rotation after r1 (applied): the lowest total cost change below zero
-  // that adds no irregular free node.
-  bool best_second(const Rotation& r1, double d1, int i1, std::int32_t& h2, int& s2) {
+  // The second rotations after r1 (applied) that make a pair worth trying: a total cost change
+  // below zero and no irregular free node added; in seconds_, lowest total first (ties: half-edge order).
+  void find_seconds(const Rotation& r1, double d1, int i1) {
     edges_.clear();
+    seconds_.clear();
     for (NodeId v : {r1.a, r1.b, r1.x, r1.y}) {
       t_.fan(v, fan_);
       for (std::int32_t h : fan_)
@@ -249,8 +263,6 @@ class PairMoves {
     std::sort(edges_.begin(), edges_.end());
     edges_.erase(std::unique(edges_.begin(), edges_.end()), edges_.end());
     const std::int32_t diagonal = std::min(4 * r1.q1 + 3, 4 * r1.q2 + 3);  // r1 again: a single rotation
-    double best = -1e-9;
-    bool found = false;
     for (std::int32_t e : edges_) {
       if (e == diagonal) continue;
       for (int s = 1; s <= 2; ++s) {
@@ -258,15 +270,21 @@ class PairMoves {
         if (!locate(e, s, r2)) continue;
         if (t_.corner[r2.x] < 0 || t_.corner[r2.y] < 0) continue;
         const double total = d1 + delta(r2);
-        if (!(total < best) || i1 + more_irregular(r2) > 0) continue;
+        if (!(total < -1e-9) || i1 + more_irregular(r2) > 0) continue;
         if (!allowed(r2)) continue;
-        best = total;
-        h2 = e;
-        s2 = s;
-        found = true;
+        seconds_.push_back({total, e, s, r2});
       }
     }
-    return found;
+    std::stable_sort(seconds_.begin(), seconds_.end(),
+                     [](const Second& p, const Second& q) { return p.total < q.total; });
+    if (seconds_.size() > kMaxSeconds) seconds_.resize(kMaxSeconds);
+  }
+
+  // A hexagon node is not free (as in the single moves, the pattern search runs only there).
+  bool at_boundary(const Rotation& r1, const Rotation& r2) const {
+    for (int i = 0; i < 6; ++i)
+      if (!t_.free[r1.H[i]] || !t_.free[r2.H[i]]) return true;
+    return false;
   }
 
   static void add_free(const QuadTopology& t, const Rotation& r, std::vector<NodeId>& out) {
@@ -282,40 +300,36 @@ class PairMoves {
     const int i1 = more_irregular(r1);
     const std::size_t mark = t_.mark();
     apply(r1);
-    std::int32_t h2 = -1;
-    int s2 = 0;
-    const bool found = best_second(r1, d1, i1, h2, s2);
-    Rotation r2;
-    std::vector<NodeId> nodes;
-    if (found) {
-      locate(h2, s2, r2);
+    find_seconds(r1, d1, i1);
+    t_.undo_to(mark);
+    for (const Second& second : seconds_) {
+      const Rotation& r2 = second.r2;
+      std::vector<NodeId> nodes;
       add_free(t_, r1, nodes);
       add_free(t_, r2, nodes);
-    }
-    t_.undo_to(mark);
-    if (!found) return false;
-    const std::array<std::int32_t, 4> rewritten = {r1.q1, r1.q2, r2.q1, r2.q2};
-    const double before = worst(nodes, rewritten);
-    if (before < 0.0) return false;
-    apply(r1);
-    Rotation again;
-    if (!locate(h2, s2, again) || again.H != r2.H) {  // cannot happen: the same edits as above
+      const std::array<std::int32_t, 4> rewritten = {r1.q1, r1.q2, r2.q1, r2.q2};
+      const double before = worst(nodes, rewritten);
+      if (before < 0.0) return false;
+      apply(r1);
+      Rotation again;
+      if (!locate(second.h, second.s, again) || again.H != r2.H) {  // cannot happen: the same edits as above
+        t_.undo_to(mark);
+        return false;
+      }
+      apply(again);
+      relax(nodes);
+      const auto ok = [&](double after) { return after > 0.0 && after >= std::min(before, floor_); };
+      double after = worst(nodes, rewritten);
+      if (!ok(after) && !nodes.empty() && at_boundary(r1, r2)) {
+        polish(nodes);
+        after = worst(nodes, rewritten);
+      }
+      if (ok(after)) {
+        t_.forget();
+        return true;
+      }
       t_.undo_to(mark);
-      return false;
     }
-    apply(again);
-    relax(nodes);
-    const auto ok = [&](double after) { return after > 0.0 && after >= std::min(before, floor_); };
-    double after = worst(nodes, rewritten);
-    if (!ok(after) && !nodes.empty()) {
-      polish(nodes);
-      after = worst(nodes, rewritten);
-    }
-    if (ok(after)) {
-      t_.forget();
-      return true;
-    }
-    t_.undo_to(mark);
     return false;
   }
 };

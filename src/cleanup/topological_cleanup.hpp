@@ -22,8 +22,12 @@ struct CleanupRules {
   /// If > 0: every quad above this valence at a free node costs 48 more, so
   /// no move piles quads onto one interior node.
   int high_valence_above = 0;
-  /// Pair moves (src/cleanup/pair_moves.hpp) after the rotations of each pass.
-  bool pair_moves = true;
+  /// Pair moves (src/cleanup/pair_moves.hpp) after the rotations of each
+  /// pass. Off by default: they lower the irregular share everywhere, but the
+  /// smoothers' final minimum moves either way (round_hole 0.858 -> 0.809,
+  /// two_holes 0.822 -> 0.847), so only improve_quality_best_of uses them,
+  /// where the final mesh is judged.
+  bool pair_moves = false;
 };
 
 /// Up to `passes` passes over the mesh, each in quad order:
