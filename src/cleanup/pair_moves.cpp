@@ -30,7 +30,8 @@ struct Rotation {
 
 class PairMoves {
  public:
-  PairMoves(QuadTopology& t, const NodeCost& cost, double floor) : t_(t), cost_(cost), floor_(floor) {}
+  PairMoves(QuadTopology& t, const NodeCost& cost, double floor, bool interior_only)
+      : t_(t), cost_(cost), floor_(floor), interior_only_(interior_only) {}
 
   PairMoveStats pass() {
     PairMoveStats stats;
@@ -51,6 +52,7 @@ class PairMoves {
   QuadTopology& t_;
   const NodeCost& cost_;
   double floor_;
+  bool interior_only_;
   std::vector<std::int32_t> fan_, star_, quads_, edges_, polish_quads_;
   struct Second {
     double total;
@@ -119,6 +121,7 @@ class PairMoves {
   }
   // The topological rules of a single rotation (topological_cleanup.cpp, try_swap).
   bool allowed(const Rotation& r) {
+    if (interior_only_ && !(t_.free[r.a] && t_.free[r.b] && t_.free[r.x] && t_.free[r.y])) return false;
     if (t_.work.fixed[r.a] && t_.work.fixed[r.b]) return false;  // may be a leader edge
     if (!may_lose(r.a) || !may_lose(r.b)) return false;
     if (t_.corner[r.x] < 0 || t_.corner[r.y] < 0) return false;
@@ -336,8 +339,8 @@ class PairMoves {
 
 }  // namespace
 
-PairMoveStats pair_moves_pass(QuadTopology& t, const NodeCost& cost, double floor) {
-  PairMoves moves(t, cost, floor);
+PairMoveStats pair_moves_pass(QuadTopology& t, const NodeCost& cost, double floor, bool interior_only) {
+  PairMoves moves(t, cost, floor, interior_only);
   return moves.pass();
 }
 

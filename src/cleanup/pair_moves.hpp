@@ -37,6 +37,8 @@ struct PairMoveStats {
 /// quad around them and the four rewritten quads is strictly convex and
 /// clear and their worst scaled Jacobian is at least min(its value before,
 /// floor); otherwise it is undone. Input nodes never move.
-PairMoveStats pair_moves_pass(QuadTopology& t, const NodeCost& cost, double floor);
+/// With `interior_only`, every node whose quad count changes must be free
+/// (the boundary fans stay as they are).
+PairMoveStats pair_moves_pass(QuadTopology& t, const NodeCost& cost, double floor, bool interior_only = false);
 
 }  // namespace quadsplit::detail

@@ -60,7 +60,8 @@ class Cleanup {
         if (!t_.dead[h >> 2] && t_.twin[h] > hh && try_swap(hh)) ++stats.swaps, ++changed;
       }
       if (rules_.pair_moves) {  // src/cleanup/pair_moves.hpp; a pair counts as two rotations too
-        const std::size_t pairs = pair_moves_pass(t_, [this](NodeId v, std::int32_t c) { return cost(v, c); }, floor_).pairs;
+        const auto node_cost = [this](NodeId v, std::int32_t c) { return cost(v, c); };
+        const std::size_t pairs = pair_moves_pass(t_, node_cost, floor_, rules_.pair_moves_interior_only).pairs;
         stats.pairs += pairs, stats.swaps += 2 * pairs, changed += pairs;
       }
       ++stats.passes;

@@ -28,6 +28,8 @@ struct CleanupRules {
   /// two_holes 0.822 -> 0.847), so only improve_quality_best_of uses them,
   /// where the final mesh is judged.
   bool pair_moves = false;
+  /// The pair moves change only free nodes' quad counts.
+  bool pair_moves_interior_only = false;
 };
 
 /// Up to `passes` passes over the mesh, each in quad order:
