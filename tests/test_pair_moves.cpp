@@ -132,5 +132,38 @@ TEST(PairMoves, PassOnlyWhereTheCostDrops) {
   for (std::size_t v = 0; v < w.size(); ++v) EXPECT_EQ(t.valence[v], valence[v]) << "node " << v;
 }
 
+// One rotation next to the boundary of a 4 x 4 grid: the pair that undoes it
+// changes a boundary node's fan, which the interior-only variant leaves alone.
+TEST(PairMoves, InteriorOnlyKeepsTheBoundaryFans) {
+  WorkMesh start = quadsplit::testing::work_mesh_grid(4);
+  rotate(start, 6, 1);
+  settle(start);
+  ASSERT_GT(min_quality(start), 0.3);
+  const auto fixed_valences = [](const WorkMesh& w) {
+    std::vector<int> val(w.size(), 0);
+    for (const Quad& q : w.quads)
+      for (NodeId v : q)
+        if (w.fixed[v]) ++val[v];
+    return val;
+  };
+  std::size_t pairs[2] = {0, 0};
+  bool fans_changed[2] = {false, false};
+  for (int interior_only = 0; interior_only < 2; ++interior_only) {
+    WorkMesh w = start;
+    QuadTopology t(w);
+    const NodeCost cost = [&t](NodeId v, std::int32_t c) {
+      const double d = c - (t.free[v] ? 4.0 : static_cast<double>(t.wanted[v]));
+      return t.free[v] ? (c != 4 ? 64.0 : 0.0) + d * d : 48.0 * d * d;
+    };
+    pairs[interior_only] = pair_moves_pass(t, cost, 0.5, interior_only == 1).pairs;
+    fans_changed[interior_only] = fixed_valences(w) != fixed_valences(start);
+    EXPECT_GT(min_quality(w), 0.0);
+  }
+  EXPECT_GE(pairs[0], 1u);
+  EXPECT_TRUE(fans_changed[0]);
+  EXPECT_EQ(pairs[1], 0u);
+  EXPECT_FALSE(fans_changed[1]);
+}
+
 }  // namespace
 }  // namespace quadsplit::detail

@@ -86,18 +86,17 @@ std::vector<StageReport> improve_quality_best_of(WorkMesh& work, const MeshOptio
   // The alternatives: quads piled onto an interior node above valence 5
   // (or 4) made expensive. (Without the boundary moves at all never won on
   // the development cases: up to 50 % more irregular nodes.)
-  // With the pair moves (src/cleanup/pair_moves.hpp), alone, with the
-  // valence-5 rule, and between free nodes only: fewer irregular nodes, taken
-  // where the final mesh is no worse.
-  CleanupRules rules[5];
+  // With the pair moves (src/cleanup/pair_moves.hpp), alone and with the
+  // valence-5 rule: fewer irregular nodes, taken where the final mesh is no worse.
+  // (A fifth variant, pairs between free nodes only, won on three more cases
+  // but took the stress campaign's touching_holes past its CPU-time bound.)
+  CleanupRules rules[4];
   rules[0].high_valence_above = 5;
   rules[1].high_valence_above = 4;
   rules[2].pair_moves = true;
   rules[3].pair_moves = true;
   rules[3].high_valence_above = 5;
-  rules[4].pair_moves = true;  // and only between free nodes
-  rules[4].pair_moves_interior_only = true;
-  std::vector<Run> runs(5);
+  std::vector<Run> runs(4);
   for (Run& r : runs) r.work = work;
   // The variants run beside the default stages when threads are allowed;
   // each run is deterministic and the choice below is in a fixed order, so

@@ -25,8 +25,7 @@ IrregularCount count_irregular(const WorkMesh& work);
 /// improve_quality(work, options), and, if the clean-up is on, smoothing is
 /// on and the mesh has at most kBestOfMaxQuads quads, the same stages after
 /// each alternative clean-up (CleanupRules variants: the valence-5 and
-/// valence-4 rules, the pair moves, the pair moves with the valence-5 rule,
-/// the pair moves between free nodes only). An alternative replaces
+/// valence-4 rules, the pair moves, the pair moves with the valence-5 rule). An alternative replaces
 /// the result only if it is no worse in final minimum scaled Jacobian,
 /// irregular interior nodes and quads with an angle outside 30-150 degrees,
 /// and better in one of them. The stage reports are those of the mesh returned.

@@ -14,6 +14,8 @@ namespace {
 constexpr int kRelaxSteps = 4;  // as the single moves (topological_cleanup.cpp)
 // Second rotations tried with the guard per first rotation, the cheapest first.
 constexpr std::size_t kMaxSeconds = 3;
+// The pattern search runs only if the relaxed pair is valid and this close to acceptable.
+constexpr double kPolishGap = 0.1;
 // A pair never gives a free node more quads than this.
 constexpr std::int32_t kMaxValence = 5;
 
@@ -323,7 +325,9 @@ class PairMoves {
       relax(nodes);
       const auto ok = [&](double after) { return after > 0.0 && after >= std::min(before, floor_); };
       double after = worst(nodes, rewritten);
-      if (!ok(after) && !nodes.empty() && at_boundary(r1, r2)) {
+      // The pattern search (the costly part) only where it may close the gap.
+      const double target = std::min(before, floor_);
+      if (!ok(after) && !nodes.empty() && at_boundary(r1, r2) && after > 0.0 && after >= target - kPolishGap) {
         polish(nodes);
         after = worst(nodes, rewritten);
       }
