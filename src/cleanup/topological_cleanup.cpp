@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cleanup/irregular_count.hpp"
+#include "cleanup/pair_moves.hpp"
 #include "cleanup/quad_topology.hpp"
 #include "core/edge_floor.hpp"
 #include "smooth/parallel_ranges.hpp"
@@ -141,6 +142,14 @@ class Cleanup {
           touched(hex, 8);
         }
       });
+      if (rules_.pair_moves) {  // src/cleanup/pair_moves.hpp; a pair counts as two rotations too
+        const auto node_cost = [this](NodeId v, std::int32_t c) { return cost(v, c); };
+        // A pair stamps its hexagons like any accepted move, so the next pass retries what it may have unblocked.
+        const auto made = [this](const NodeId* nodes, int count) { touched(nodes, count); };
+        const std::size_t pairs =
+            pair_moves_pass(t_, node_cost, floor_, rules_.pair_moves_interior_only, made).pairs;
+        stats.pairs += pairs, stats.swaps += 2 * pairs, changed += pairs;
+      }
       ++stats.passes;
       if (changed == 0) break;
     }
