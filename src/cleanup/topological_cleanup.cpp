@@ -341,13 +341,9 @@ class Cleanup {
   bool accept(double before, double after) const { return after > 0.0 && after >= std::min(before, floor_); }
 
   bool try_collapse(std::int32_t q, int k) {
+    if (!collapse_hopeful(q, k)) return false;
     const Quad quad = t_.work.quads[q];
     const NodeId a = quad[k], b = quad[k + 1], c = quad[(k + 2) % 4], d = quad[(k + 3) % 4];
-    if (!usable(a) || !usable(b) || !usable(c) || !usable(d)) return false;
-    if (t_.valence[a] != 3 || t_.valence[c] != 3 || t_.valence[b] < 4 || t_.valence[d] < 4) return false;
-    const int gain = irregularity(3) + irregularity(3) + irregularity(t_.valence[b]) + irregularity(t_.valence[d]) -
-                     irregularity(4) - irregularity(t_.valence[b] - 1) - irregularity(t_.valence[d] - 1);
-    if (gain <= 0) return false;
     // The third neighbours of a and c must differ (else two edges would merge).
     NodeId x = -1, y = -1;
     if (!t_.star(a, star_)) return false;
@@ -566,59 +562,61 @@ class Cleanup {
                irregularity(4) - irregularity(t_.valence[b] - 1) - irregularity(t_.valence[d] - 1) >
            0;
   }
-  bool swap_hopeful(std::int32_t h) const {
-    const std::int32_t tw = t_.twin[h];
-    const std::int32_t q1 = h >> 2, q2 = tw >> 2;
-    if (q1 == q2 || t_.dead[q2]) return false;
-    const int k1 = h & 3, k2 = tw & 3;
-    const Quad& Q1 = t_.work.quads[q1];
-    const Quad& Q2 = t_.work.quads[q2];
-    const NodeId a = Q1[k1], b = Q1[(k1 + 1) % 4];
-    if (t_.work.fixed[a] && t_.work.fixed[b]) return false;
-    if (!may_lose(a) || !may_lose(b)) return false;
-    const std::array<NodeId, 6> H = {b, Q1[(k1 + 2) % 4], Q1[(k1 + 3) % 4], a, Q2[(k2 + 2) % 4], Q2[(k2 + 3) % 4]};
+  // A rotation of half-edge h as far as its first, read-only tests: the two
+  // quads, the hexagon b, c, d, a, e, f (counter-clockwise) and the gain of
+  // each new diagonal H[s]-H[s+3] (-1e300 where it is not possible).
+  struct SwapPlan {
+    std::int32_t q1 = -1, q2 = -1;
+    int k1 = 0, k2 = 0;
+    Quad Q1{}, Q2{};
+    NodeId a = -1, b = -1;
+    std::array<NodeId, 6> H{};
     bool at_boundary = false;
-    for (NodeId v : H) at_boundary = at_boundary || !t_.free[v];
-    const double base = cost(a, t_.valence[a] - 1) - cost(a, t_.valence[a]) + cost(b, t_.valence[b] - 1) -
-                        cost(b, t_.valence[b]);
-    for (int s = 1; s <= 2; ++s) {
-      const NodeId x = H[s], y = H[s + 3];
-      if (t_.corner[x] < 0 || t_.corner[y] < 0) continue;
-      const double gain = -(base + cost(x, t_.valence[x] + 1) - cost(x, t_.valence[x]) + cost(y, t_.valence[y] + 1) -
-                            cost(y, t_.valence[y]));
-      if (gain >= 0.0 || (at_boundary && gain >= -kRescueCost)) return true;
-    }
-    return false;
-  }
-
-  bool try_swap(std::int32_t h) {
+    double gains[3] = {0, -1e300, -1e300};
+  };
+  // False if the rotation cannot pay off (the cheap exit of most edges of a
+  // regular region); try_swap and the parallel first tests share it.
+  bool plan_swap(std::int32_t h, SwapPlan& p) const {
     const std::int32_t tw = t_.twin[h];
-    const std::int32_t q1 = h >> 2, q2 = tw >> 2;
-    if (q1 == q2 || t_.dead[q2]) return false;
-    const int k1 = h & 3, k2 = tw & 3;
-    const Quad Q1 = t_.work.quads[q1], Q2 = t_.work.quads[q2];
-    const NodeId a = Q1[k1], b = Q1[(k1 + 1) % 4];
+    p.q1 = h >> 2, p.q2 = tw >> 2;
+    if (p.q1 == p.q2 || t_.dead[p.q2]) return false;
+    p.k1 = h & 3, p.k2 = tw & 3;
+    p.Q1 = t_.work.quads[p.q1], p.Q2 = t_.work.quads[p.q2];
+    const Quad &Q1 = p.Q1, &Q2 = p.Q2;
+    const int k1 = p.k1, k2 = p.k2;
+    const NodeId a = p.a = Q1[k1], b = p.b = Q1[(k1 + 1) % 4];
     // Both ends input nodes: it may be a leader edge, which must stay.
     if (t_.work.fixed[a] && t_.work.fixed[b]) return false;
     if (!may_lose(a) || !may_lose(b)) return false;
-    // The hexagon b, c, d, a, e, f (counter-clockwise) and its outer half-edges' twins.
-    const std::array<NodeId, 6> H = {b, Q1[(k1 + 2) % 4], Q1[(k1 + 3) % 4], a, Q2[(k2 + 2) % 4], Q2[(k2 + 3) % 4]};
-    bool at_boundary = false;
-    for (NodeId v : H) at_boundary = at_boundary || !t_.free[v];
+    p.H = {b, Q1[(k1 + 2) % 4], Q1[(k1 + 3) % 4], a, Q2[(k2 + 2) % 4], Q2[(k2 + 3) % 4]};
+    for (NodeId v : p.H) p.at_boundary = p.at_boundary || !t_.free[v];
     const double base = cost(a, t_.valence[a] - 1) - cost(a, t_.valence[a]) + cost(b, t_.valence[b] - 1) -
                         cost(b, t_.valence[b]);
-    double gains[3] = {0, -1e300, -1e300};
-    {  // Cheap exit first: neither new diagonal can pay off (most edges of a regular region).
-      bool hope = false;
-      for (int s = 1; s <= 2; ++s) {
-        const NodeId x = H[s], y = H[s + 3];
-        if (t_.corner[x] < 0 || t_.corner[y] < 0) continue;
-        gains[s] = -(base + cost(x, t_.valence[x] + 1) - cost(x, t_.valence[x]) + cost(y, t_.valence[y] + 1) -
+    bool hope = false;
+    for (int s = 1; s <= 2; ++s) {
+      const NodeId x = p.H[s], y = p.H[s + 3];
+      if (t_.corner[x] < 0 || t_.corner[y] < 0) continue;
+      p.gains[s] = -(base + cost(x, t_.valence[x] + 1) - cost(x, t_.valence[x]) + cost(y, t_.valence[y] + 1) -
                      cost(y, t_.valence[y]));
-        hope = hope || gains[s] >= 0.0 || (at_boundary && gains[s] >= -kRescueCost);
-      }
-      if (!hope) return false;
+      hope = hope || p.gains[s] >= 0.0 || (p.at_boundary && p.gains[s] >= -kRescueCost);
     }
+    return hope;
+  }
+  bool swap_hopeful(std::int32_t h) const {
+    SwapPlan p;
+    return plan_swap(h, p);
+  }
+
+  bool try_swap(std::int32_t h) {
+    SwapPlan plan;
+    if (!plan_swap(h, plan)) return false;
+    const std::int32_t q1 = plan.q1, q2 = plan.q2;
+    const int k1 = plan.k1, k2 = plan.k2;
+    const Quad &Q1 = plan.Q1, &Q2 = plan.Q2;
+    const NodeId a = plan.a, b = plan.b;
+    const std::array<NodeId, 6>& H = plan.H;
+    const bool at_boundary = plan.at_boundary;
+    const double* gains = plan.gains;
     for (int i = 0; i < 6; ++i)
       for (int j = i + 1; j < 6; ++j)
         if (H[i] == H[j]) return false;
