@@ -273,7 +273,11 @@ def targets(results):
 
 
 # Hand-written sections of the page (measured by other tools) that a rewrite keeps.
-KEPT_SECTIONS = ("## Parallel smoothing", "## Mapped patches")
+KEPT_SECTIONS = (
+    "## Parallel smoothing",
+    "## Quality stages: cheaper trials, incremental clean-up passes, more parallel parts (session 5)",
+    "## Mapped patches",
+)
 
 
 def kept_sections(path):
