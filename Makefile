@@ -55,7 +55,7 @@ fuzz-ci: fuzz-build
 # STRESS_SECONDS, whichever ends first, on STRESS_THREADS threads; failures
 # are written to stress-failures/ as .poly files.
 STRESS_COUNT ?= 100000
-STRESS_SECONDS ?= 1800
+STRESS_SECONDS ?= 5400
 STRESS_THREADS ?= $(JOBS)
 stress: build
 	$(BUILD)/tests/stress/quadsplit_stress --count $(STRESS_COUNT) --seconds $(STRESS_SECONDS) \
