@@ -1,6 +1,6 @@
 // quadsplit command-line tool:
 //   quadsplit mesh INPUT.poly|INPUT.json -o OUT [--size H] [--smooth N] [--smoother laplace|angle|optimize]
-//                 [--no-cleanup] [--no-mapped] [--threads N] [--report REPORT.json]
+//                 [--no-cleanup] [--no-mapped] [--no-split-variants] [--threads N] [--report REPORT.json]
 //   quadsplit INPUT -o OUT [...]    (the same: `mesh` is the default subcommand)
 //   quadsplit check MESH [--poly INPUT] [--report CHECK.json]
 // Exit codes: 0 success; 2 bad input or options; 1 meshing, output or other failure.
@@ -52,6 +52,7 @@ struct MeshCommand {
   quadsplit::Smoother smoother = quadsplit::MeshOptions{}.smoother;
   bool no_cleanup = false;
   bool no_mapped = false;  ///< --no-mapped: split logical rectangles too (MeshOptions::mapped_patches)
+  bool no_split_variants = false;  ///< --no-split-variants: default cost weights only (MeshOptions::split_variants)
   std::size_t max_quads = quadsplit::MeshOptions{}.max_quads;  ///< --max-quads; 0: no limit
 };
 
@@ -177,6 +178,7 @@ void run_mesh(const MeshCommand& cmd) {
   options.smoother = cmd.smoother;
   options.cleanup = !cmd.no_cleanup;
   options.mapped_patches = !cmd.no_mapped;
+  options.split_variants = !cmd.no_split_variants;
   options.max_quads = cmd.max_quads;
   const quadsplit::QuadMesh mesh = quadsplit::mesh(domain, options);
   timings.mesh = mesh.times.mesh;
@@ -238,6 +240,8 @@ int main(int argc, char** argv) {
   mesh->add_flag("--no-cleanup", cmd.no_cleanup, "skip the topological clean-up (edge swaps, diagonal collapses)");
   mesh->add_flag("--no-mapped", cmd.no_mapped,
                  "split 4-sided sub-loops line by line instead of filling them with their structured grid");
+  mesh->add_flag("--no-split-variants", cmd.no_split_variants,
+                 "small meshes: keep the default split-cost weights instead of the best of three more settings");
   mesh->add_option("--max-quads", cmd.max_quads,
                    "refuse (exit 2) a domain whose estimated quad count is above this, before meshing; 0 for no limit")
       ->check(CLI::NonNegativeNumber)

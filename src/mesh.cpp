@@ -20,6 +20,7 @@
 #include "smooth/quality_stages.hpp"
 #include "smooth/parallel_ranges.hpp"
 #include "split/recursive_split.hpp"
+#include "split_variants.hpp"
 
 namespace quadsplit {
 namespace {
@@ -121,10 +122,11 @@ QuadMesh to_quad_mesh(const detail::WorkMesh& work, const detail::PreparedDomain
 }
 
 
-// Refuses, before any splitting, a domain that would need more quads than allowed.
-void check_quad_estimate(const detail::PreparedDomain& prep, const detail::WorkMesh& work, const MeshOptions& o) {
-  if (o.max_quads == 0) return;
+// Refuses, before any splitting, a domain that would need more quads than
+// allowed; returns the estimate.
+double check_quad_estimate(const detail::PreparedDomain& prep, const detail::WorkMesh& work, const MeshOptions& o) {
   const double estimate = detail::estimate_quad_count(prep, work);
+  if (o.max_quads == 0) return estimate;
   if (!(estimate <= static_cast<double>(o.max_quads))) {
     char text[64];
     std::snprintf(text, sizeof text, "%.3g", estimate);
@@ -134,6 +136,7 @@ void check_quad_estimate(const detail::PreparedDomain& prep, const detail::WorkM
                          "larger boundary edges / size sources",
                      "options.max_quads");
   }
+  return estimate;
 }
 
 // Meshes a domain whose coordinates are of moderate magnitude.
@@ -141,15 +144,30 @@ QuadMesh mesh_scaled(const Domain& domain, const MeshOptions& options) {
   const auto t0 = Clock::now();
   detail::WorkMesh work;
   const detail::PreparedDomain prep = detail::prepare_domain(domain, work);
-  check_quad_estimate(prep, work, options);
+  const double estimate = check_quad_estimate(prep, work, options);
+  // The split variants need the work mesh as it was before splitting; it is
+  // kept only where they may apply (a small copy: input nodes only).
+  const bool variants = detail::split_variants_apply(options) &&
+                        estimate <= 2.0 * static_cast<double>(detail::kSplitVariantMaxQuads);
+  const detail::WorkMesh prepared = variants ? work : detail::WorkMesh{};
   detail::split_all(prep.loops, work, options, prep.diagonal);
-  const double mesh_s = seconds_since(t0);
+  double mesh_s = seconds_since(t0);
   const auto t1 = Clock::now();
   std::vector<StageReport> stages = detail::improve_quality_best_of(work, options);
+  double smooth_s = seconds_since(t1);
+  if (variants && work.quads.size() <= detail::kSplitVariantMaxQuads) {
+    // Their time is splitting and smoothing in the proportion of the default's.
+    const auto t2 = Clock::now();
+    detail::best_of_split_variants(prepared, prep.loops, prep.diagonal, options, work, stages);
+    const double extra = seconds_since(t2), share = mesh_s / std::max(mesh_s + smooth_s, 1e-30);
+    mesh_s += share * extra;
+    smooth_s += (1.0 - share) * extra;
+  }
+  const auto t3 = Clock::now();
   QuadMesh out = to_quad_mesh(work, prep, domain, options.threads);
   out.stages = std::move(stages);
   out.times.mesh = mesh_s;
-  out.times.smooth = seconds_since(t1);
+  out.times.smooth = smooth_s + seconds_since(t3);
   const CheckReport report = check_mesh(out, domain);
   if (!report.ok()) {
     std::string what = "the mesh failed its invariant check (" + std::to_string(report.problems.size()) +

@@ -65,6 +65,14 @@ struct MeshOptions {
   /// Jacobian >= 0.5, else the loop is split as usual. The CLI's --no-mapped
   /// turns it off.
   bool mapped_patches = true;
+  /// On small meshes (up to 300 quads after splitting, default mesh with
+  /// minimum scaled Jacobian >= 0.3) with the default cost weights, clean-up
+  /// and smoothing: split the domain again with three other cost settings and
+  /// keep a result only if its final mesh is no worse in minimum scaled
+  /// Jacobian, share of irregular interior nodes and quads below scaled
+  /// Jacobian 0.5 and better in one (docs/quality.md, "Split variants"). The
+  /// CLI's --no-split-variants turns it off.
+  bool split_variants = true;
 };
 
 /// A mesh edge with the tag of the input edge it came from.

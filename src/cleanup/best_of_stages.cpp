@@ -14,16 +14,8 @@ namespace quadsplit::detail {
 
 IrregularCount count_irregular(const WorkMesh& work) { return count_irregular_vertices(work.size(), work.quads); }
 
-namespace {
-
-struct Outcome {
-  double min_sj;
-  std::size_t irregular;
-  std::size_t below_half;  // quads with an angle outside 30-150 degrees (scaled Jacobian below 0.5)
-};
-
-// One pass for the minimum and the count below 0.5 (meshes here are small).
-Outcome judge(const WorkMesh& work) {
+FinalQuality judge_final_quality(const WorkMesh& work) {
+  // One pass for the minimum and the count below 0.5 (meshes here are small).
   double min_sj = 2.0;
   std::size_t bad = 0;
   for (const Quad& q : work.quads) {
@@ -31,21 +23,23 @@ Outcome judge(const WorkMesh& work) {
     min_sj = std::min(min_sj, sj);
     bad += sj < 0.5 ? 1 : 0;
   }
-  return {min_sj, count_irregular(work).irregular, bad};
+  const IrregularCount irregular = count_irregular(work);
+  return {min_sj, irregular.irregular, irregular.interior, bad};
 }
 
-// a is at least as good as b on all three counts and better on one.
-bool better(const Outcome& a, const Outcome& b) {
+bool pareto_better(const FinalQuality& a, const FinalQuality& b) {
   constexpr double kEps = 1e-9;
   if (a.min_sj < b.min_sj - kEps || a.irregular > b.irregular || a.below_half > b.below_half) return false;
   return a.min_sj > b.min_sj + kEps || a.irregular < b.irregular || a.below_half < b.below_half;
 }
 
+namespace {
+
 // One run of the stages from the split mesh with a variant clean-up.
 struct Run {
   WorkMesh work;
   std::vector<StageReport> stages;
-  Outcome outcome{};
+  FinalQuality outcome{};
   bool done = false;
 };
 
@@ -63,7 +57,7 @@ void run_variant_stages(Run& run, const CleanupRules& rules, const MeshOptions& 
   rest.threads = 1;
   run.stages = improve_quality(run.work, rest);
   run.stages.insert(run.stages.begin(), cleanup);
-  run.outcome = judge(run.work);
+  run.outcome = judge_final_quality(run.work);
   run.done = true;
 }
 
@@ -113,10 +107,10 @@ std::vector<StageReport> improve_quality_best_of(WorkMesh& work, const MeshOptio
     }
   }
   std::vector<StageReport> stages;
-  Outcome best{};
+  FinalQuality best{};
   try {
     stages = improve_quality(work, options);
-    best = judge(work);
+    best = judge_final_quality(work);
   } catch (...) {
     for (std::thread& t : pool) t.join();
     throw;
@@ -124,7 +118,7 @@ std::vector<StageReport> improve_quality_best_of(WorkMesh& work, const MeshOptio
   for (std::thread& t : pool) t.join();
   for (std::size_t i = 0; i < runs.size(); ++i) {
     if (!started[i]) run_variant(runs[i], rules[i], options);
-    if (!runs[i].done || !better(runs[i].outcome, best)) continue;
+    if (!runs[i].done || !pareto_better(runs[i].outcome, best)) continue;
     best = runs[i].outcome;
     work = std::move(runs[i].work);
     stages = std::move(runs[i].stages);

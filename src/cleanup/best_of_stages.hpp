@@ -22,6 +22,22 @@ inline constexpr std::size_t kBestOfMaxQuads = 5000;
 /// the report counts them).
 IrregularCount count_irregular(const WorkMesh& work);
 
+/// What the best-of choices compare: the final minimum scaled Jacobian,
+/// the irregular interior nodes (their count, and their share of the
+/// interior nodes, which the report gives) and the quads with scaled
+/// Jacobian below 0.5 (an angle outside 30-150 degrees).
+struct FinalQuality {
+  double min_sj = 0.0;
+  std::size_t irregular = 0;
+  std::size_t interior = 0;
+  std::size_t below_half = 0;
+};
+FinalQuality judge_final_quality(const WorkMesh& work);
+/// a is at least as good as b in minimum SJ, irregular count and quads
+/// below 0.5, and better in one of them (meshes of the same split: the
+/// interior node counts differ by the clean-up's collapses only).
+bool pareto_better(const FinalQuality& a, const FinalQuality& b);
+
 /// improve_quality(work, options), and, if the clean-up is on, smoothing is
 /// on and the mesh has at most kBestOfMaxQuads quads, the same stages after
 /// each alternative clean-up (CleanupRules variants: the valence-5 and

@@ -1,0 +1,116 @@
+#include "split_variants.hpp"
+
+#include <array>
+#include <cstdint>
+#include <thread>
+#include <utility>
+
+#include "cleanup/best_of_stages.hpp"
+#include "smooth/quality_stages.hpp"
+#include "split/recursive_split.hpp"
+
+namespace quadsplit::detail {
+namespace {
+
+// The settings tried beside the defaults (angle, structure, node error,
+// length, area; angle ramp). Chosen on the 32 development cases below 5000
+// quads (docs/quality.md, "Split variants"): a longer-line-tolerant, less
+// area-driven cost; a wider angle ramp; a cost with less weight on the angle
+// term. Each won on several cases; together they cover those the others won.
+CostWeights variant_weights(int i) {
+  CostWeights w;
+  switch (i) {
+    case 1:
+      w.length = 0.25, w.area = 0.06;
+      break;
+    case 2:
+      w.ramp_start = 60.0, w.ramp_end = 150.0;
+      break;
+    default:
+      w.angle = 0.30, w.structure = 0.20, w.length = 0.25, w.area = 0.25;
+      break;
+  }
+  return w;
+}
+constexpr int kVariants = 3;
+
+struct VariantRun {
+  WorkMesh work;
+  std::vector<StageReport> stages;
+  FinalQuality quality{};
+  bool done = false;
+};
+
+// A variant that fails (a MeshingError of its own split, out of memory) is
+// skipped: the default result stands.
+void run_variant(VariantRun& run, const WorkMesh& prepared, const std::vector<Walk>& loops, double diagonal,
+                 const MeshOptions& options, int i) noexcept {
+  try {
+    MeshOptions o = options;
+    o.weights = variant_weights(i);
+    o.threads = 1;
+    run.work = prepared;
+    split_all(loops, run.work, o, diagonal);
+    run.stages = improve_quality_best_of(run.work, o);
+    run.quality = judge_final_quality(run.work);
+    run.done = true;
+  } catch (...) {
+    run.done = false;
+  }
+}
+
+// a is at least as good as b in minimum SJ, share of irregular interior
+// nodes (what the report gives; different splits have different node counts)
+// and quads below SJ 0.5, and better in one of them.
+bool variant_better(const FinalQuality& a, const FinalQuality& b) {
+  constexpr double kEps = 1e-9;
+  // a.irregular / a.interior against b.irregular / b.interior, exactly.
+  const auto share_a = static_cast<unsigned long long>(a.irregular) * b.interior;
+  const auto share_b = static_cast<unsigned long long>(b.irregular) * a.interior;
+  if (a.min_sj < b.min_sj - kEps || share_a > share_b || a.below_half > b.below_half) return false;
+  return a.min_sj > b.min_sj + kEps || share_a < share_b || a.below_half < b.below_half;
+}
+
+bool default_weights(const CostWeights& w) {
+  const CostWeights d;
+  return w.angle == d.angle && w.structure == d.structure && w.node_error == d.node_error && w.length == d.length &&
+         w.area == d.area && w.ramp_start == d.ramp_start && w.ramp_end == d.ramp_end;
+}
+
+}  // namespace
+
+bool split_variants_apply(const MeshOptions& options) {
+  return options.split_variants && options.cleanup && options.smooth_sweeps > 0 && default_weights(options.weights);
+}
+
+int best_of_split_variants(const WorkMesh& prepared, const std::vector<Walk>& loops, double diagonal,
+                           const MeshOptions& options, WorkMesh& work, std::vector<StageReport>& stages) {
+  FinalQuality best = judge_final_quality(work);
+  // A mesh that is poor already (sharp input corners, slivers) gains little
+  // from another split and is where the stages cost most: left as it is.
+  if (!(best.min_sj >= kSplitVariantMinSJ)) return 0;
+  std::array<VariantRun, kVariants> runs;
+  const bool parallel = options.threads != 1 && std::thread::hardware_concurrency() > 1;
+  std::vector<std::thread> pool;
+  std::array<bool, kVariants> started{};
+  for (int i = 0; i < kVariants && parallel; ++i) {
+    try {
+      pool.emplace_back([&, i] { run_variant(runs[i], prepared, loops, diagonal, options, i + 1); });
+      started[i] = true;
+    } catch (...) {  // no thread to be had: run it below instead
+    }
+  }
+  for (std::thread& t : pool) t.join();
+  int chosen = 0;
+  for (int i = 0; i < kVariants; ++i) {
+    if (!started[i]) run_variant(runs[i], prepared, loops, diagonal, options, i + 1);
+    if (!runs[i].done || !variant_better(runs[i].quality, best)) continue;
+    best = runs[i].quality;
+    work = std::move(runs[i].work);
+    stages = std::move(runs[i].stages);
+    chosen = i + 1;
+  }
+  return chosen;
+}
+
+}  // namespace quadsplit::detail

@@ -1,0 +1,91 @@
+// The best of split-cost variants on small meshes (MeshOptions::split_variants,
+// src/split_variants.*): never worse than the default split, respected
+// custom weights, the same result for every thread count.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "quadsplit/quadsplit.hpp"
+
+namespace {
+
+using quadsplit::Domain;
+using quadsplit::MeshOptions;
+using quadsplit::QuadMesh;
+
+Domain example(const std::string& name) {
+  return quadsplit::read_json_domain(std::string(QUADSPLIT_EXAMPLES) + "/" + name);
+}
+
+struct Judged {
+  double min_sj;
+  double irregular_share;
+  int below_half;
+};
+
+Judged judge(const QuadMesh& m) {
+  const quadsplit::QualitySummary q = quadsplit::summarize_quality(m);
+  int bad = 0;
+  for (double sj : quadsplit::scaled_jacobians(m)) bad += sj < 0.5 ? 1 : 0;
+  return {q.min_scaled_jacobian, q.irregular_vertex_fraction, bad};
+}
+
+QuadMesh mesh_with(const Domain& d, bool variants, int threads = 1) {
+  MeshOptions o;
+  o.split_variants = variants;
+  o.threads = threads;
+  return quadsplit::mesh(d, o);
+}
+
+bool same_mesh(const QuadMesh& a, const QuadMesh& b) {
+  if (a.quads != b.quads || a.nodes.size() != b.nodes.size()) return false;
+  for (std::size_t i = 0; i < a.nodes.size(); ++i)
+    if (a.nodes[i].x != b.nodes[i].x || a.nodes[i].y != b.nodes[i].y) return false;
+  return true;
+}
+
+const std::vector<std::string> kSmallExamples = {"bracket.json",        "circle.json",
+                                                 "rectangle_hole_leader.json", "square_graded.json",
+                                                 "square_size_source.json",    "square_uniform.json"};
+
+TEST(SplitVariants, NeverWorseThanTheDefaultSplit) {
+  for (const std::string& name : kSmallExamples) {
+    SCOPED_TRACE(name);
+    const Domain d = example(name);
+    const Judged on = judge(mesh_with(d, true)), off = judge(mesh_with(d, false));
+    EXPECT_GE(on.min_sj, off.min_sj - 1e-9);
+    EXPECT_LE(on.irregular_share, off.irregular_share + 1e-12);
+    EXPECT_LE(on.below_half, off.below_half);
+  }
+}
+
+TEST(SplitVariants, TakeABetterSplitWhereThereIsOne) {
+  // With the default weights the size source's refinement leaves 17 % of
+  // the interior nodes irregular (measured); a variant does better.
+  const Domain d = example("square_size_source.json");
+  const QuadMesh on = mesh_with(d, true), off = mesh_with(d, false);
+  EXPECT_FALSE(same_mesh(on, off));
+  const Judged a = judge(on), b = judge(off);
+  EXPECT_LT(a.irregular_share, b.irregular_share);
+  EXPECT_GE(a.min_sj, b.min_sj);
+}
+
+TEST(SplitVariants, CustomWeightsAreKept) {
+  const Domain d = example("square_size_source.json");
+  MeshOptions custom;
+  custom.threads = 1;
+  custom.weights.length = 0.2;
+  const QuadMesh with = quadsplit::mesh(d, custom);
+  custom.split_variants = false;
+  EXPECT_TRUE(same_mesh(with, quadsplit::mesh(d, custom)));
+}
+
+TEST(SplitVariants, SameResultForEveryThreadCount) {
+  const Domain d = example("square_size_source.json");
+  const QuadMesh one = mesh_with(d, true, 1);
+  EXPECT_TRUE(same_mesh(one, mesh_with(d, true, 2)));
+  EXPECT_TRUE(same_mesh(one, mesh_with(d, true, 3)));
+}
+
+}  // namespace
