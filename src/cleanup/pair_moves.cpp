@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "core/edge_floor.hpp"
+#include "cleanup/local_polish.hpp"
 #include "smooth/ring_quality.hpp"
 
 namespace quadsplit::detail {
@@ -56,7 +56,8 @@ class PairMoves {
   double floor_;
   bool interior_only_;
   const PairMadeCallback& on_pair_;
-  std::vector<std::int32_t> fan_, star_, quads_, edges_, polish_quads_;
+  std::vector<std::int32_t> fan_, star_, quads_, edges_;
+  PolishScratch polish_scratch_;
   struct Second {
     double total;
     std::int32_t h;
@@ -203,55 +204,8 @@ class PairMoves {
       }
   }
 
-  // Pattern search on the free nodes (as polish in topological_cleanup.cpp, with the edge floor).
-  void polish(const std::vector<NodeId>& nodes) {
-    static constexpr double kDir[8][2] = {{1, 0}, {0.7071, 0.7071}, {0, 1}, {-0.7071, 0.7071},
-                                          {-1, 0}, {-0.7071, -0.7071}, {0, -1}, {0.7071, -0.7071}};
-    for (int round = 0; round < 2; ++round)
-      for (NodeId v : nodes) {
-        if (!t_.star(v, star_) || star_.empty()) continue;
-        polish_quads_.clear();
-        double h = INFINITY, mean = 0.0;
-        const Point p0 = t_.work.pts[v];
-        for (std::int32_t e : star_) {
-          polish_quads_.push_back(e >> 2);
-          const Point& q = t_.work.pts[t_.to(e)];
-          const double l = std::hypot(q.x - p0.x, q.y - p0.y);
-          h = std::min(h, l);
-          mean += l / static_cast<double>(star_.size());
-        }
-        const double edge_floor = std::min(h, kMinEdgeFraction * mean);
-        const auto too_short = [&](const Point& p) {
-          for (std::int32_t e : star_) {
-            const Point& q = t_.work.pts[t_.to(e)];
-            if ((q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y) < edge_floor * edge_floor) return true;
-          }
-          return false;
-        };
-        const auto worst_here = [&]() {
-          double m = 2.0;
-          for (std::int32_t q : polish_quads_) m = std::min(m, quality(t_.work.quads[q]));
-          return m;
-        };
-        double best = worst_here();
-        Point best_p = p0;
-        for (double step = 0.25 * h; step > 0.02 * h; step *= 0.5)
-          for (int walk = 0; walk < 3; ++walk) {
-            bool improved = false;
-            const Point c = best_p;
-            for (const auto& d : kDir) {
-              const Point p{c.x + step * d[0], c.y + step * d[1]};
-              if (too_short(p)) continue;
-              t_.work.pts[v] = p;
-              const double q = worst_here();
-              if (q > best + 1e-9) best = q, best_p = p, improved = true;
-            }
-            t_.work.pts[v] = p0;
-            if (!improved) break;
-          }
-        if (!(best_p == p0)) t_.set_point(v, best_p);
-      }
-  }
+  // Pattern search on the free nodes (cleanup/local_polish.hpp).
+  void polish(const std::vector<NodeId>& nodes) { polish_nodes(t_, nodes.data(), nodes.size(), polish_scratch_); }
 
   // The second rotations after r1 (applied) that make a pair worth trying: a total cost change
   // below zero and no irregular free node added; in seconds_, lowest total first (ties: half-edge order).

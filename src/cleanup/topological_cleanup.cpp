@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "cleanup/irregular_count.hpp"
+#include "cleanup/local_polish.hpp"
 #include "cleanup/pair_moves.hpp"
 #include "cleanup/quad_topology.hpp"
-#include "core/edge_floor.hpp"
 #include "smooth/parallel_ranges.hpp"
 #include "smooth/ring_quality.hpp"
 
@@ -175,7 +175,8 @@ class Cleanup {
     return (valence != 4 ? 64 : 0) + (valence - 4) * (valence - 4) +
            (high > 0 && valence > high ? kHighValenceStep * (valence - high) : 0);
   }
-  std::vector<std::int32_t> star_, star2_, around_, polish_quads_;
+  std::vector<std::int32_t> star_, star2_, around_;
+  PolishScratch polish_scratch_;
   // Accepted moves so far, and per node the count when one was accepted near it.
   static constexpr int kDirtyRadius = 3;
   std::uint32_t clock_ = 0;
@@ -413,57 +414,8 @@ class Cleanup {
     return false;
   }
 
-  // Pattern search on the free nodes: each moves to where the worst quality of its quads is highest.
-  void polish(const NodeId* nodes, int n) {
-    static constexpr double kDir[8][2] = {{1, 0}, {0.7071, 0.7071}, {0, 1}, {-0.7071, 0.7071},
-                                          {-1, 0}, {-0.7071, -0.7071}, {0, -1}, {0.7071, -0.7071}};
-    for (int round = 0; round < 2; ++round)
-      for (int i = 0; i < n; ++i) {
-        const NodeId v = nodes[i];
-        if (!t_.star(v, star2_) || star2_.empty()) continue;
-        polish_quads_.clear();
-        double h = INFINITY, mean = 0.0;
-        const Point p0 = t_.work.pts[v];
-        for (std::int32_t e : star2_) {
-          polish_quads_.push_back(e >> 2);
-          const Point& q = t_.work.pts[t_.to(e)];
-          const double l = std::hypot(q.x - p0.x, q.y - p0.y);
-          h = std::min(h, l);
-          mean += l / static_cast<double>(star2_.size());
-        }
-        // core/edge_floor.hpp: no edge at v shorter than this after the move.
-        const double floor = std::min(h, kMinEdgeFraction * mean);
-        const auto too_short = [&](const Point& p) {
-          for (std::int32_t e : star2_) {
-            const Point& q = t_.work.pts[t_.to(e)];
-            if ((q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y) < floor * floor) return true;
-          }
-          return false;
-        };
-        auto worst = [&]() {
-          double m = 2.0;
-          for (std::int32_t q : polish_quads_) m = std::min(m, quality(t_.work.quads[q]));
-          return m;
-        };
-        double best = worst();
-        Point best_p = p0;
-        for (double step = 0.25 * h; step > 0.02 * h; step *= 0.5)
-          for (int walk = 0; walk < 3; ++walk) {
-            bool improved = false;
-            const Point c = best_p;
-            for (const auto& d : kDir) {
-              const Point p{c.x + step * d[0], c.y + step * d[1]};
-              if (too_short(p)) continue;
-              t_.work.pts[v] = p;
-              const double q = worst();
-              if (q > best + 1e-9) best = q, best_p = t_.work.pts[v], improved = true;
-            }
-            t_.work.pts[v] = p0;
-            if (!improved) break;
-          }
-        if (!(best_p == p0)) t_.set_point(v, best_p);
-      }
-  }
+  // Pattern search on the free nodes (cleanup/local_polish.hpp).
+  void polish(const NodeId* nodes, int n) { polish_nodes(t_, nodes, static_cast<std::size_t>(n), polish_scratch_); }
 
   // Node elimination: the three quads around an interior node v of valence 3
   // form a hexagon n0 o0 n1 o1 n2 o2 (n: v's edge neighbours); it becomes two
