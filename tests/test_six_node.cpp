@@ -244,3 +244,34 @@ TEST(SixNode, ImpossibleLoopsGiveNothing) {
 
 }  // namespace
 }  // namespace quadsplit::detail
+
+namespace quadsplit::detail {
+namespace {
+
+// The top bar of p2t_letter_j as the recursion leaves it: a 3200 x 900 box
+// whose top, right and left sides are single edges and whose bottom has two
+// more nodes (the concave corner of the letter and a node of the split line).
+// The simple patterns peak at 0.321 (two interior nodes, a 157 degree corner
+// after smoothing); the ring gives every box corner two quads.
+TEST(SixNode, LongBoxWithNodesOnOneSideGetsTheRing) {
+  const Loop6 bar{{{-1042.9463, 2496.1895},
+                   {-219.56891084, 2421.374511},
+                   {563.42839, 2350.2286},
+                   {2158.9981, 2350.2286},
+                   {2158.9981, 3245.4557},
+                   {-1042.9463, 3245.4557}}};
+  for (bool mirrored : {false, true})
+    for (int r = 0; r < 6; ++r) {
+      const Loop6 p = rotate(mirrored ? mirror(bar) : bar, r);
+      SCOPED_TRACE(::testing::Message() << (mirrored ? "mirrored" : "") << " rotation " << r);
+      const auto patch = resolve_six_node_loop(p, 0.0);
+      ASSERT_TRUE(patch.has_value());
+      expect_valid_patch(p, *patch);
+      EXPECT_GT(patch->min_quality, 0.4);
+      EXPECT_EQ(patch->quads.size(), 8u);
+      EXPECT_EQ(patch->new_points.size(), 6u);
+    }
+}
+
+}  // namespace
+}  // namespace quadsplit::detail

@@ -1,10 +1,12 @@
 #include "split/six_node.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <initializer_list>
+#include <utility>
 
 #include "geometry/convex_quad.hpp"
 #include "quadsplit/quality.hpp"
@@ -121,6 +123,83 @@ std::optional<SixNodePatch> two_nodes(const std::array<Point, 6>& p, double eps,
 // solved by the patterns above (the 4-1-1 case).
 std::optional<SixNodePatch> split_through(const std::array<Point, 6>& p, double eps);
 
+// The ring: one new point inside each loop node (on its angle's bisector,
+// kRingInset x the shortest loop edge from both edges), a quad on each loop
+// edge, and the inner 6-node loop cut into two quads from inner point k to
+// k + 3. This is the pattern that gives each convex corner two quads: a
+// loop with one long side and a few nodes on the opposite side (the top bar
+// of p2t_letter_j, 3200 x 900 with single-edge sides) has no simple pattern
+// above 0.33 but a ring near 0.5 once smoothed. The bisector placement puts
+// inner points of straight loop nodes on a straight inner side, so the inner
+// points are first improved by a short pattern search on the patch's
+// minimum scaled Jacobian (coordinate moves, step halved down to 1/64 of
+// the start); 6 new points and 8 quads fill SixNodePatch exactly.
+constexpr double kRingInset = 0.3;
+constexpr double kRingTryBelow = 0.4;  ///< tried only when the simple patterns stay below this
+constexpr double kRingMargin = 0.05;   ///< and kept only when it beats them by this
+
+std::array<std::array<int, 4>, 8> ring_quads(int k) {
+  std::array<std::array<int, 4>, 8> q{};
+  for (int i = 0; i < 6; ++i) q[i] = {i, (i + 1) % 6, 6 + (i + 1) % 6, 6 + i};
+  auto in = [&](int j) { return 6 + (k + j) % 6; };
+  q[6] = {in(0), in(1), in(2), in(3)};
+  q[7] = {in(3), in(4), in(5), in(0)};
+  return q;
+}
+
+double ring_min_quality(const std::array<Point, 6>& p, const std::array<Point, 6>& inner,
+                        const std::array<std::array<int, 4>, 8>& quads) {
+  auto at = [&](int i) -> const Point& { return i < 6 ? p[i] : inner[i - 6]; };
+  double worst = 2.0;
+  for (const auto& q : quads) worst = std::min(worst, scaled_jacobian({at(q[0]), at(q[1]), at(q[2]), at(q[3])}));
+  return worst;
+}
+
+std::optional<SixNodePatch> ring(const std::array<Point, 6>& p, double eps, double beat) {
+  double shortest = INFINITY;
+  for (int i = 0; i < 6; ++i)
+    shortest = std::min(shortest, std::hypot(p[(i + 1) % 6].x - p[i].x, p[(i + 1) % 6].y - p[i].y));
+  if (!(shortest > 0.0)) return std::nullopt;
+  const double d = kRingInset * shortest;
+  std::array<Point, 6> start{};
+  for (int i = 0; i < 6; ++i) {
+    const Point& a = p[(i + 5) % 6];
+    const Point& b = p[i];
+    const Point& c = p[(i + 1) % 6];
+    const double lu = std::hypot(c.x - b.x, c.y - b.y), lv = std::hypot(a.x - b.x, a.y - b.y);
+    const double ux = (c.x - b.x) / lu, uy = (c.y - b.y) / lu, vx = (a.x - b.x) / lv, vy = (a.y - b.y) / lv;
+    double theta = std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);  // from the next edge to the previous, CCW
+    if (theta < 0.0) theta += 2.0 * 3.14159265358979323846;
+    const double phi = std::atan2(uy, ux) + 0.5 * theta;
+    const double reach = d / std::max(std::sin(0.5 * theta), 0.5);
+    start[i] = {b.x + reach * std::cos(phi), b.y + reach * std::sin(phi)};
+  }
+  std::optional<SixNodePatch> best;
+  for (int k = 0; k < 3; ++k) {
+    const auto quads = ring_quads(k);
+    std::array<Point, 6> inner = start;
+    double value = ring_min_quality(p, inner, quads);
+    for (double h = 0.25 * d; h > d / 256.0;) {
+      bool moved = false;
+      for (int i = 0; i < 6; ++i)
+        for (const auto& [dx, dy] : {std::pair{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}}) {
+          std::array<Point, 6> trial = inner;
+          trial[i].x += dx * h;
+          trial[i].y += dy * h;
+          const double v = ring_min_quality(p, trial, quads);
+          if (v > value) {
+            value = v;
+            inner = trial;
+            moved = true;
+          }
+        }
+      if (!moved) h *= 0.5;
+    }
+    keep_best(best, evaluate(p, inner, quads, eps, best ? best->min_quality : beat));
+  }
+  return best;
+}
+
 // The best simple pattern; stops at the first better than `enough`.
 std::optional<SixNodePatch> best_simple(const std::array<Point, 6>& p, double eps, double enough = 2.0) {
   // Each pattern keeps some of the loop's own corners as quad corners,
@@ -190,9 +269,10 @@ std::optional<SixNodePatch> resolve_six_node_loop(const std::array<Point, 6>& p,
   const double eps = clearance;
   // A patch of scaled Jacobian above kNearlyPerfect is taken at once.
   std::optional<SixNodePatch> best = best_simple(p, eps, kNearlyPerfect);
-  if (best && best->min_quality > 0.3) return best;
-  for (int r = 0; r < 6; ++r)
-    if (auto c = split_through(rotated(p, r), eps)) keep_best(best, unrotate(*c, r));
+  if (!best || !(best->min_quality > 0.3))
+    for (int r = 0; r < 6; ++r)
+      if (auto c = split_through(rotated(p, r), eps)) keep_best(best, unrotate(*c, r));
+  if (best && best->min_quality < kRingTryBelow) keep_best(best, ring(p, eps, best->min_quality + kRingMargin));
   return best;
 }
 
