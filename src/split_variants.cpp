@@ -2,12 +2,14 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <thread>
 #include <utility>
 
 #include "cleanup/best_of_stages.hpp"
 #include "smooth/quality_stages.hpp"
 #include "split/recursive_split.hpp"
+#include "split/six_node.hpp"
 
 namespace quadsplit::detail {
 namespace {
@@ -26,13 +28,20 @@ CostWeights variant_weights(int i) {
     case 2:
       w.ramp_start = 60.0, w.ramp_end = 150.0;
       break;
-    default:
+    case 3:
       w.angle = 0.30, w.structure = 0.20, w.length = 0.25, w.area = 0.25;
+      break;
+    default:  // the ring variant: default weights
       break;
   }
   return w;
 }
-constexpr int kVariants = 3;
+constexpr int kVariants = 4;
+// The last variant is the default split with the ring patch at poor 6-node
+// leaves (split/six_node.hpp): the top bar of p2t_letter_j, 0.388 -> 0.501.
+// Tried only where the default mesh breaks the 30-150 degree rule somewhere.
+constexpr int kRingVariant = 4;
+constexpr double kRingVariantBelowSJ = 0.5;
 
 struct VariantRun {
   WorkMesh work;
@@ -50,7 +59,11 @@ void run_variant(VariantRun& run, const WorkMesh& prepared, const std::vector<Wa
     o.weights = variant_weights(i);
     o.threads = 1;
     run.work = prepared;
-    split_all(loops, run.work, o, diagonal);
+    {
+      std::optional<RingSixNodeLeaves> ring;
+      if (i == kRingVariant) ring.emplace();
+      split_all(loops, run.work, o, diagonal);  // o.threads == 1: on this thread
+    }
     run.stages = improve_quality_best_of(run.work, o);
     run.quality = judge_final_quality(run.work);
     run.done = true;
@@ -93,7 +106,10 @@ int best_of_split_variants(const WorkMesh& prepared, const std::vector<Walk>& lo
   const bool parallel = options.threads != 1 && std::thread::hardware_concurrency() > 1;
   std::vector<std::thread> pool;
   std::array<bool, kVariants> started{};
+  std::array<bool, kVariants> wanted{};
+  for (int i = 0; i < kVariants; ++i) wanted[i] = i + 1 != kRingVariant || best.min_sj < kRingVariantBelowSJ;
   for (int i = 0; i < kVariants && parallel; ++i) {
+    if (!wanted[i]) continue;
     try {
       pool.emplace_back([&, i] { run_variant(runs[i], prepared, loops, diagonal, options, i + 1); });
       started[i] = true;
@@ -103,6 +119,7 @@ int best_of_split_variants(const WorkMesh& prepared, const std::vector<Walk>& lo
   for (std::thread& t : pool) t.join();
   int chosen = 0;
   for (int i = 0; i < kVariants; ++i) {
+    if (!wanted[i]) continue;
     if (!started[i]) run_variant(runs[i], prepared, loops, diagonal, options, i + 1);
     if (!runs[i].done || !variant_better(runs[i].quality, best)) continue;
     best = runs[i].quality;

@@ -251,7 +251,7 @@ namespace {
 // The top bar of p2t_letter_j as the recursion leaves it: a 3200 x 900 box
 // whose top, right and left sides are single edges and whose bottom has two
 // more nodes (the concave corner of the letter and a node of the split line).
-// The simple patterns peak at 0.321 (two interior nodes, a 157 degree corner
+// The table's patterns peak at 0.321 (two interior nodes, a 157 degree corner
 // after smoothing); the ring gives every box corner two quads.
 TEST(SixNode, LongBoxWithNodesOnOneSideGetsTheRing) {
   const Loop6 bar{{{-1042.9463, 2496.1895},
@@ -264,13 +264,39 @@ TEST(SixNode, LongBoxWithNodesOnOneSideGetsTheRing) {
     for (int r = 0; r < 6; ++r) {
       const Loop6 p = rotate(mirrored ? mirror(bar) : bar, r);
       SCOPED_TRACE(::testing::Message() << (mirrored ? "mirrored" : "") << " rotation " << r);
-      const auto patch = resolve_six_node_loop(p, 0.0);
-      ASSERT_TRUE(patch.has_value());
-      expect_valid_patch(p, *patch);
-      EXPECT_GT(patch->min_quality, 0.4);
-      EXPECT_EQ(patch->quads.size(), 8u);
-      EXPECT_EQ(patch->new_points.size(), 6u);
+      const auto simple = resolve_six_node_loop(p, 0.0);
+      ASSERT_TRUE(simple.has_value());
+      EXPECT_LT(simple->min_quality, 0.35);
+      const auto ring = six_node_ring_patch(p, 0.0, *simple);
+      ASSERT_TRUE(ring.has_value());
+      expect_valid_patch(p, *ring);
+      EXPECT_GT(ring->min_quality, 0.4);
+      EXPECT_GT(ring->min_quality, simple->min_quality + kRingMargin);
+      EXPECT_EQ(ring->quads.size(), 8u);
+      EXPECT_EQ(ring->new_points.size(), 6u);
     }
+}
+
+TEST(SixNode, NoRingWhereTheTableIsGood) {
+  for (const Category& c : categories()) {
+    const auto simple = resolve_six_node_loop(c.loop, 0.0);
+    ASSERT_TRUE(simple.has_value()) << c.name;
+    if (simple->min_quality >= kRingTryBelow) EXPECT_FALSE(six_node_ring_patch(c.loop, 0.0, *simple)) << c.name;
+  }
+}
+
+TEST(SixNode, RingOnlyWhileEnabledOnThisThread) {
+  EXPECT_FALSE(six_node_ring_enabled());
+  {
+    const RingSixNodeLeaves ring;
+    EXPECT_TRUE(six_node_ring_enabled());
+    {
+      const RingSixNodeLeaves nested;
+      EXPECT_TRUE(six_node_ring_enabled());
+    }
+    EXPECT_TRUE(six_node_ring_enabled());
+  }
+  EXPECT_FALSE(six_node_ring_enabled());
 }
 
 }  // namespace

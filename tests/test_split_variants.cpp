@@ -81,6 +81,23 @@ TEST(SplitVariants, CustomWeightsAreKept) {
   EXPECT_TRUE(same_mesh(with, quadsplit::mesh(d, custom)));
 }
 
+// p2t_letter_j (poly2tri, BSD-3-Clause; header kept in the file): its top
+// bar, a 3200 x 900 box with single-edge top and sides, is a 6-node leaf of
+// the splitting whose best table pattern leaves a 157 degree corner (min SJ
+// 0.388 after the stages, every cost variant too). The ring variant gives
+// both right corners two quads: every angle within 30-150 degrees.
+TEST(SplitVariants, TheRingVariantMendsTheLetterJ) {
+  const Domain d = quadsplit::read_poly(std::string(QUADSPLIT_TEST_DATA) + "/quality/letter_j.poly");
+  const QuadMesh on = mesh_with(d, true), off = mesh_with(d, false);
+  const Judged a = judge(on), b = judge(off);
+  EXPECT_LT(b.min_sj, 0.4);
+  EXPECT_GE(a.min_sj, 0.5);
+  EXPECT_EQ(a.below_half, 0);
+  EXPECT_LE(a.irregular_share, b.irregular_share);
+  EXPECT_TRUE(quadsplit::check_mesh(on, d).ok());
+  EXPECT_TRUE(same_mesh(on, mesh_with(d, true, 2)));
+}
+
 TEST(SplitVariants, SameResultForEveryThreadCount) {
   const Domain d = example("square_size_source.json");
   const QuadMesh one = mesh_with(d, true, 1);

@@ -56,8 +56,11 @@ std::vector<NodeId> place_line_nodes(WorkMesh& work, NodeId a, NodeId b, int m) 
 bool resolve_six(const Walk& walk, WorkMesh& work) {
   std::array<Point, 6> p;
   for (int i = 0; i < 6; ++i) p[i] = work.pts[walk[i]];
-  const std::optional<SixNodePatch>& patch = resolve_six_node_loop_cached(p, work.clearance);
-  if (!patch) return false;
+  const std::optional<SixNodePatch>& simple = resolve_six_node_loop_cached(p, work.clearance);
+  if (!simple) return false;
+  const std::optional<SixNodePatch> ring =
+      six_node_ring_enabled() ? six_node_ring_patch(p, work.clearance, *simple) : std::nullopt;
+  const SixNodePatch* patch = ring ? &*ring : &*simple;
   std::array<NodeId, 6 + 6> local{};  // the walk's nodes, then the patch's new ones
   for (int i = 0; i < 6; ++i) local[i] = walk[i];
   double h = 0;

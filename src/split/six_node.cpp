@@ -135,8 +135,6 @@ std::optional<SixNodePatch> split_through(const std::array<Point, 6>& p, double 
 // minimum scaled Jacobian (coordinate moves, step halved down to 1/64 of
 // the start); 6 new points and 8 quads fill SixNodePatch exactly.
 constexpr double kRingInset = 0.3;
-constexpr double kRingTryBelow = 0.4;  ///< tried only when the simple patterns stay below this
-constexpr double kRingMargin = 0.05;   ///< and kept only when it beats them by this
 
 std::array<std::array<int, 4>, 8> ring_quads(int k) {
   std::array<std::array<int, 4>, 8> q{};
@@ -272,8 +270,21 @@ std::optional<SixNodePatch> resolve_six_node_loop(const std::array<Point, 6>& p,
   if (!best || !(best->min_quality > 0.3))
     for (int r = 0; r < 6; ++r)
       if (auto c = split_through(rotated(p, r), eps)) keep_best(best, unrotate(*c, r));
-  if (best && best->min_quality < kRingTryBelow) keep_best(best, ring(p, eps, best->min_quality + kRingMargin));
   return best;
+}
+
+namespace {
+thread_local bool ring_leaves = false;
+}  // namespace
+
+bool six_node_ring_enabled() { return ring_leaves; }
+RingSixNodeLeaves::RingSixNodeLeaves() : before_(ring_leaves) { ring_leaves = true; }
+RingSixNodeLeaves::~RingSixNodeLeaves() { ring_leaves = before_; }
+
+std::optional<SixNodePatch> six_node_ring_patch(const std::array<Point, 6>& p, double clearance,
+                                                const SixNodePatch& simple) {
+  if (!(simple.min_quality < kRingTryBelow)) return std::nullopt;
+  return ring(p, clearance, simple.min_quality + kRingMargin);
 }
 
 bool six_node_loop_resolvable(const std::array<Point, 6>& p, double clearance, double min_quality) {

@@ -52,6 +52,34 @@ std::optional<SixNodePatch> resolve_six_node_loop(const std::array<Point, 6>& p,
 /// above min_quality (which must be below 0.3); stops at the first such pattern.
 bool six_node_loop_resolvable(const std::array<Point, 6>& p, double clearance, double min_quality);
 
+/// The ring tried when the table's best is poor: one new point inside each
+/// loop node, a quad on each loop edge and the inner 6-node loop cut into
+/// two (6 new points, 8 quads; each convex corner gets two quads). Given the
+/// table's patch `simple` for p, the ring if `simple` scores below
+/// kRingTryBelow and the ring beats it by kRingMargin, else empty. Not part
+/// of resolve_six_node_loop: the ring adds six interior nodes, most of them
+/// irregular, so the recursion uses it only in a split variant whose whole
+/// mesh must then win (six_node_ring_enabled).
+inline constexpr double kRingTryBelow = 0.4;
+inline constexpr double kRingMargin = 0.05;
+std::optional<SixNodePatch> six_node_ring_patch(const std::array<Point, 6>& p, double clearance,
+                                                const SixNodePatch& simple);
+
+/// Whether the recursion's 6-node leaves on this thread try the ring. Off
+/// unless a RingSixNodeLeaves is alive on the thread: the ring variant of
+/// split_variants.cpp splits with options.threads = 1, i.e. on its own thread.
+bool six_node_ring_enabled();
+class RingSixNodeLeaves {
+ public:
+  RingSixNodeLeaves();
+  ~RingSixNodeLeaves();
+  RingSixNodeLeaves(const RingSixNodeLeaves&) = delete;
+  RingSixNodeLeaves& operator=(const RingSixNodeLeaves&) = delete;
+
+ private:
+  bool before_;
+};
+
 }  // namespace quadsplit::detail
 
 namespace quadsplit::detail {
