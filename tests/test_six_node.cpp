@@ -281,7 +281,9 @@ TEST(SixNode, NoRingWhereTheTableIsGood) {
   for (const Category& c : categories()) {
     const auto simple = resolve_six_node_loop(c.loop, 0.0);
     ASSERT_TRUE(simple.has_value()) << c.name;
-    if (simple->min_quality >= kRingTryBelow) EXPECT_FALSE(six_node_ring_patch(c.loop, 0.0, *simple)) << c.name;
+    if (simple->min_quality >= kRingTryBelow) {
+      EXPECT_FALSE(six_node_ring_patch(c.loop, 0.0, *simple).has_value()) << c.name;
+    }
   }
 }
 
