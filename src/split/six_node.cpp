@@ -133,8 +133,10 @@ std::optional<SixNodePatch> split_through(const std::array<Point, 6>& p, double 
 // inner points of straight loop nodes on a straight inner side, so the inner
 // points are first improved by a short pattern search on the patch's
 // minimum scaled Jacobian (coordinate moves, step halved down to 1/64 of
-// the start); 6 new points and 8 quads fill SixNodePatch exactly.
+// the start, at most kRingSearchRounds rounds); 6 new points and 8 quads
+// fill SixNodePatch exactly.
 constexpr double kRingInset = 0.3;
+constexpr int kRingSearchRounds = 48;
 
 std::array<std::array<int, 4>, 8> ring_quads(int k) {
   std::array<std::array<int, 4>, 8> q{};
@@ -177,7 +179,8 @@ std::optional<SixNodePatch> ring(const std::array<Point, 6>& p, double eps, doub
     const auto quads = ring_quads(k);
     std::array<Point, 6> inner = start;
     double value = ring_min_quality(p, inner, quads);
-    for (double h = 0.25 * d; h > d / 256.0;) {
+    int rounds = 0;  // bounded: on a poor start the moves can go on improving by ever less
+    for (double h = 0.25 * d; h > d / 256.0 && rounds < kRingSearchRounds; ++rounds) {
       bool moved = false;
       for (int i = 0; i < 6; ++i)
         for (const auto& [dx, dy] : {std::pair{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}}) {
