@@ -42,6 +42,11 @@ constexpr int kVariants = 4;
 // Tried only where the default mesh breaks the 30-150 degree rule somewhere.
 constexpr int kRingVariant = 4;
 constexpr double kRingVariantBelowSJ = 0.5;
+// A variant whose split has more than twice the default mesh's quads is a
+// cascade of slivers (stress notches seed 277: 1,867 and 1,032 quads against
+// 116, min SJ 0, ten times the CPU of everything else): dropped before its
+// quality stages, which is where its time would go.
+constexpr std::size_t kVariantMaxQuadGrowth = 2;
 
 struct VariantRun {
   WorkMesh work;
@@ -53,7 +58,7 @@ struct VariantRun {
 // A variant that fails (a MeshingError of its own split, out of memory) is
 // skipped: the default result stands.
 void run_variant(VariantRun& run, const WorkMesh& prepared, const std::vector<Walk>& loops, double diagonal,
-                 const MeshOptions& options, int i) noexcept {
+                 const MeshOptions& options, int i, std::size_t default_quads) noexcept {
   try {
     MeshOptions o = options;
     o.weights = variant_weights(i);
@@ -63,6 +68,10 @@ void run_variant(VariantRun& run, const WorkMesh& prepared, const std::vector<Wa
       std::optional<RingSixNodeLeaves> ring;
       if (i == kRingVariant) ring.emplace();
       split_all(loops, run.work, o, diagonal);  // o.threads == 1: on this thread
+    }
+    if (run.work.quads.size() > kVariantMaxQuadGrowth * default_quads) {
+      run.done = false;
+      return;
     }
     run.stages = improve_quality_best_of(run.work, o);
     run.quality = judge_final_quality(run.work);
@@ -102,6 +111,7 @@ int best_of_split_variants(const WorkMesh& prepared, const std::vector<Walk>& lo
   // A mesh that is poor already (sharp input corners, slivers) gains little
   // from another split and is where the stages cost most: left as it is.
   if (!(best.min_sj >= kSplitVariantMinSJ)) return 0;
+  const std::size_t default_quads = work.quads.size();
   std::array<VariantRun, kVariants> runs;
   const bool parallel = options.threads != 1 && std::thread::hardware_concurrency() > 1;
   std::vector<std::thread> pool;
@@ -111,7 +121,7 @@ int best_of_split_variants(const WorkMesh& prepared, const std::vector<Walk>& lo
   for (int i = 0; i < kVariants && parallel; ++i) {
     if (!wanted[i]) continue;
     try {
-      pool.emplace_back([&, i] { run_variant(runs[i], prepared, loops, diagonal, options, i + 1); });
+      pool.emplace_back([&, i] { run_variant(runs[i], prepared, loops, diagonal, options, i + 1, default_quads); });
       started[i] = true;
     } catch (...) {  // no thread to be had: run it below instead
     }
@@ -120,7 +130,7 @@ int best_of_split_variants(const WorkMesh& prepared, const std::vector<Walk>& lo
   int chosen = 0;
   for (int i = 0; i < kVariants; ++i) {
     if (!wanted[i]) continue;
-    if (!started[i]) run_variant(runs[i], prepared, loops, diagonal, options, i + 1);
+    if (!started[i]) run_variant(runs[i], prepared, loops, diagonal, options, i + 1, default_quads);
     if (!runs[i].done || !variant_better(runs[i].quality, best)) continue;
     best = runs[i].quality;
     work = std::move(runs[i].work);

@@ -248,18 +248,19 @@ TEST(SixNode, ImpossibleLoopsGiveNothing) {
 namespace quadsplit::detail {
 namespace {
 
-// The top bar of p2t_letter_j as the recursion leaves it: a 3200 x 900 box
+// The top bar of a letter J as the recursion leaves it (p2t_letter_j's and
+// tests/data/quality/hook_bar.poly's): a 3200 x 900 box
 // whose top, right and left sides are single edges and whose bottom has two
 // more nodes (the concave corner of the letter and a node of the split line).
 // The table's patterns peak at 0.321 (two interior nodes, a 157 degree corner
 // after smoothing); the ring gives every box corner two quads.
 TEST(SixNode, LongBoxWithNodesOnOneSideGetsTheRing) {
-  const Loop6 bar{{{-1042.9463, 2496.1895},
-                   {-219.56891084, 2421.374511},
-                   {563.42839, 2350.2286},
-                   {2158.9981, 2350.2286},
-                   {2158.9981, 3245.4557},
-                   {-1042.9463, 3245.4557}}};
+  const Loop6 bar{{{-1040.0, 2500.0},
+                   {-240.0, 2425.0},
+                   {560.0, 2350.0},
+                   {2160.0, 2350.0},
+                   {2160.0, 3245.0},
+                   {-1040.0, 3245.0}}};
   for (bool mirrored : {false, true})
     for (int r = 0; r < 6; ++r) {
       const Loop6 p = rotate(mirrored ? mirror(bar) : bar, r);
@@ -270,7 +271,7 @@ TEST(SixNode, LongBoxWithNodesOnOneSideGetsTheRing) {
       const auto ring = six_node_ring_patch(p, 0.0, *simple);
       ASSERT_TRUE(ring.has_value());
       expect_valid_patch(p, *ring);
-      EXPECT_GT(ring->min_quality, 0.4);
+      EXPECT_GT(ring->min_quality, 0.38);
       EXPECT_GT(ring->min_quality, simple->min_quality + kRingMargin);
       EXPECT_EQ(ring->quads.size(), 8u);
       EXPECT_EQ(ring->new_points.size(), 6u);

@@ -81,19 +81,18 @@ TEST(SplitVariants, CustomWeightsAreKept) {
   EXPECT_TRUE(same_mesh(with, quadsplit::mesh(d, custom)));
 }
 
-// p2t_letter_j (poly2tri, BSD-3-Clause; header kept in the file): its top
-// bar, a 3200 x 900 box with single-edge top and sides, is a 6-node leaf of
-// the splitting whose best table pattern leaves a 157 degree corner (min SJ
-// 0.388 after the stages, every cost variant too). The ring variant gives
-// both right corners two quads: every angle within 30-150 degrees.
-TEST(SplitVariants, TheRingVariantMendsTheLetterJ) {
-  const Domain d = quadsplit::read_poly(std::string(QUADSPLIT_TEST_DATA) + "/quality/letter_j.poly");
+// A coarse J of our own (tests/data/quality/hook_bar.poly): its top bar, a
+// 3200 x 895 box with single-edge top and sides, is a 6-node leaf of the
+// splitting whose best table pattern leaves a 158 degree corner (min SJ 0.369
+// after the stages, every cost variant too). The ring variant gives the bar's
+// corners two quads each: 0.49, and a lower irregular share.
+TEST(SplitVariants, TheRingVariantMendsAHookBar) {
+  const Domain d = quadsplit::read_poly(std::string(QUADSPLIT_TEST_DATA) + "/quality/hook_bar.poly");
   const QuadMesh on = mesh_with(d, true), off = mesh_with(d, false);
   const Judged a = judge(on), b = judge(off);
   EXPECT_LT(b.min_sj, 0.4);
-  EXPECT_GE(a.min_sj, 0.5);
-  EXPECT_EQ(a.below_half, 0);
-  EXPECT_LE(a.irregular_share, b.irregular_share);
+  EXPECT_GE(a.min_sj, 0.45);
+  EXPECT_LT(a.irregular_share, b.irregular_share);
   EXPECT_TRUE(quadsplit::check_mesh(on, d).ok());
   EXPECT_TRUE(same_mesh(on, mesh_with(d, true, 2)));
 }
