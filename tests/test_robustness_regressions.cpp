@@ -93,6 +93,17 @@ TEST(Regression, TouchingHolesOffsetChannelsByFreeNodePlacement) {
   expect_valid_mesh("touching_holes_1649_free_nodes.poly");  // scale 2.9e5, offset 2.3e11
 }
 
+// Channels under 0.1 ulp high at the clusters of their walls (seed 712:
+// nodes 1e-11 apart facing nodes 1e-5 apart across 2e-11; seed 977: a strip
+// 31 ulps high at offset 3.6e8 whose walls are exactly straight, 9 nodes on
+// one and 3 on the other): no triangulation's new nodes fit, nor do quads
+// from the loop's own nodes; a ring of quads with one new node per loop node
+// and the inner loop quadrangulated (split/channel_ring.hpp) does.
+TEST(Regression, TouchingHolesChannelByRingOfQuads) {
+  expect_valid_mesh("touching_holes_712_ring.poly");
+  expect_valid_mesh("touching_holes_977_ring.poly");
+}
+
 // A needle spike from the side of a unit square whose base is 2 ulps wide:
 // only one quad can hold its tip, and that quad's fourth corner must lie in
 // the spike's cone beyond the base, inside the square (cut_off_spike).

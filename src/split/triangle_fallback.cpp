@@ -7,6 +7,7 @@
 #include "geometry/convex_quad.hpp"
 #include "geometry/predicates.hpp"
 #include "geometry/wedge.hpp"
+#include "split/channel_ring.hpp"
 #include "split/direct_quadrangulation.hpp"
 #include "split/free_node_placement.hpp"
 #include "split/six_node.hpp"
@@ -539,6 +540,7 @@ bool quadrangulate_by_triangles(const Walk& walk, WorkMesh& work) {
   bool ok = quadrangulate_walk(walk, work, kCutLevels, attempts);
   if (!ok) ok = quadrangulate_with_free_nodes(walk, work);
   if (!ok) ok = cut_off_spike(walk, work, 0);
+  if (!ok) ok = quadrangulate_by_ring(walk, work);
   return ok;
 }
 

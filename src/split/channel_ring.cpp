@@ -1,0 +1,158 @@
+#include "split/channel_ring.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "geometry/convex_quad.hpp"
+#include "geometry/predicates.hpp"
+#include "geometry/wedge.hpp"
+#include "split/free_node_placement.hpp"
+
+namespace quadsplit::detail {
+namespace {
+
+constexpr int kMaxNodes = 64;
+constexpr int kFanApices = 6;  // fans tried per placement, from apices spread round the loop
+
+void roll_back(WorkMesh& work, std::size_t nodes, std::size_t quads) {
+  work.pts.resize(nodes);
+  work.spacing.resize(nodes);
+  work.fixed.resize(nodes);
+  work.ideal_valence.resize(nodes);
+  work.valence.resize(nodes);
+  work.quads.resize(quads);
+}
+
+// A point inside the wedge of the walk at occurrence i, on the bisector, at a
+// distance from both edge lines of `share` times the distance from the node
+// to the nearest walk edge not at it (and at most a third of the way along
+// the shorter of its two edges).
+Point inner_point(const Walk& walk, const WorkMesh& work, int i, double share) {
+  const int n = static_cast<int>(walk.size());
+  auto at = [&](int k) -> const Point& { return work.pts[walk[((k % n) + n) % n]]; };
+  const Point &a = at(i - 1), &p = at(i), &b = at(i + 1);
+  const double l1 = std::hypot(p.x - a.x, p.y - a.y), l2 = std::hypot(b.x - p.x, b.y - p.y);
+  const double e1x = (p.x - a.x) / l1, e1y = (p.y - a.y) / l1, e2x = (b.x - p.x) / l2, e2y = (b.y - p.y) / l2;
+  // Left normals of the two edges; their sum points into the wedge.
+  double ux = -e1y - e2y, uy = e1x + e2x;
+  double lu = std::hypot(ux, uy);
+  if (!(lu > 1e-300)) {  // a cusp: straight back along the edge
+    ux = -e1x;
+    uy = -e1y;
+    lu = 1.0;
+  }
+  ux /= lu;
+  uy /= lu;
+  // sin of half the wedge angle: the distance to each edge line per unit along u.
+  const double half_sine = std::fabs(e2x * uy - e2y * ux);
+  double room = INFINITY;
+  for (int e = 0; e < n; ++e) {
+    if (walk[e] == walk[((i % n) + n) % n] || walk[(e + 1) % n] == walk[((i % n) + n) % n]) continue;
+    room = std::min(room, distance_to_segment(p, at(e), at(e + 1)));
+  }
+  if (!std::isfinite(room)) room = std::min(l1, l2);
+  double d = share * room / std::max(half_sine, 1e-300);
+  d = std::min(d, std::min(l1, l2) / 3);
+  return {p.x + ux * d, p.y + uy * d};
+}
+
+// Smallest corner sine of quad a, b, c, d (negative where a corner turns the
+// wrong way), in rounded arithmetic: a soft measure for choosing a topology.
+double soft_quality(const Point& a, const Point& b, const Point& c, const Point& d) {
+  const Point* p[4] = {&a, &b, &c, &d};
+  double worst = 1.0;
+  for (int k = 0; k < 4; ++k) {
+    const Point &u = *p[(k + 3) % 4], &v = *p[k], &w = *p[(k + 1) % 4];
+    const double ex = v.x - u.x, ey = v.y - u.y, fx = w.x - v.x, fy = w.y - v.y;
+    const double lengths = std::hypot(ex, ey) * std::hypot(fx, fy);
+    worst = std::min(worst, lengths > 0 ? (ex * fy - ey * fx) / lengths : -1.0);
+  }
+  return worst;
+}
+
+// The quadrangulation of polygon q[0..n-1] (n even) by quads of its own
+// corners whose worst corner (soft_quality) is best, by dynamic programming
+// over the sub-chains i..j closed by j-i (O(n^4)); no validity test, the new
+// nodes are moved afterwards. Quads as indices into q.
+std::vector<std::array<int, 4>> best_soft_quads(const std::vector<Point>& q) {
+  const int n = static_cast<int>(q.size());
+  std::vector<double> best(static_cast<std::size_t>(n * n), -INFINITY);
+  std::vector<std::array<int, 2>> top(static_cast<std::size_t>(n * n), {-1, -1});
+  auto value = [&](int i, int j) { return j == i + 1 ? 2.0 : best[i * n + j]; };
+  for (int len = 3; len < n; len += 2)
+    for (int i = 0; i + len < n; ++i) {
+      const int j = i + len;
+      double& b = best[i * n + j];
+      for (int k = i + 1; k < j; k += 2) {
+        if (value(i, k) <= b) continue;
+        for (int l = k + 1; l < j; l += 2) {
+          const double sub = std::min({value(i, k), value(k, l), value(l, j)});
+          if (sub <= b) continue;
+          const double v = std::min(sub, soft_quality(q[i], q[k], q[l], q[j]));
+          if (v > b) {
+            b = v;
+            top[i * n + j] = {k, l};
+          }
+        }
+      }
+    }
+  std::vector<std::array<int, 4>> quads;
+  std::vector<std::array<int, 2>> todo{{0, n - 1}};
+  while (!todo.empty()) {
+    const auto [i, j] = todo.back();
+    todo.pop_back();
+    if (j == i + 1) continue;
+    const auto [k, l] = top[i * n + j];
+    if (k < 0) return {};
+    quads.push_back({i, k, l, j});
+    todo.push_back({i, k});
+    todo.push_back({k, l});
+    todo.push_back({l, j});
+  }
+  return quads;
+}
+
+}  // namespace
+
+bool quadrangulate_by_ring(const Walk& walk, WorkMesh& work) {
+  const int n = static_cast<int>(walk.size());
+  if (n < 4 || n % 2 != 0 || n > kMaxNodes) return false;
+  const std::size_t nodes = work.size(), quads = work.quads.size();
+  auto at = [&](int k) -> const Point& { return work.pts[walk[((k % n) + n) % n]]; };
+  for (const double share : {0.3, 0.1, 0.45}) {
+    std::vector<Point> inner(n);
+    bool inside = true;
+    for (int i = 0; i < n && inside; ++i) {
+      inner[i] = inner_point(walk, work, i, share);
+      inside = std::isfinite(inner[i].x) && std::isfinite(inner[i].y) && in_wedge(at(i - 1), at(i), at(i + 1), inner[i]);
+    }
+    if (!inside) continue;
+    // Inner topologies: the best soft quadrangulation of the inner loop as
+    // placed, then fans from a few apices.
+    std::vector<std::vector<std::array<int, 4>>> topologies;
+    topologies.push_back(best_soft_quads(inner));
+    for (int a = 0; a < std::min(n, kFanApices); ++a) {
+      const int apex = a * n / std::min(n, kFanApices);
+      std::vector<std::array<int, 4>> fan;
+      for (int k = 1; k + 2 < n; k += 2) fan.push_back({apex, (apex + k) % n, (apex + k + 1) % n, (apex + k + 2) % n});
+      topologies.push_back(std::move(fan));
+    }
+    for (const auto& topology : topologies) {
+      if (topology.empty()) continue;
+      for (const bool shoelace : {true, false}) {
+        std::vector<NodeId> c(n);
+        for (int i = 0; i < n; ++i) c[i] = work.add_node(inner[i], work.spacing[walk[i]], false, 4);
+        for (int i = 0; i < n; ++i) work.quads.push_back({walk[i], walk[(i + 1) % n], c[(i + 1) % n], c[i]});
+        for (const auto& q : topology) work.quads.push_back({c[q[0]], c[q[1]], c[q[2]], c[q[3]]});
+        bool ok = place_free_nodes(work, nodes, quads, shoelace);
+        for (int i = 0; i < n && ok; ++i) ok = in_wedge(at(i - 1), at(i), at(i + 1), work.pts[c[i]]);
+        if (ok) return true;
+        roll_back(work, nodes, quads);
+      }
+    }
+  }
+  return false;
+}
+
+}  // namespace quadsplit::detail
