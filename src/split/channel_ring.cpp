@@ -120,38 +120,42 @@ bool quadrangulate_by_ring(const Walk& walk, WorkMesh& work) {
   if (n < 4 || n % 2 != 0 || n > kMaxNodes) return false;
   const std::size_t nodes = work.size(), quads = work.quads.size();
   auto at = [&](int k) -> const Point& { return work.pts[walk[((k % n) + n) % n]]; };
-  for (const double share : {0.3, 0.1, 0.45}) {
+  // First placements of the inner nodes (a share of the room at each node).
+  std::vector<std::vector<Point>> starts;
+  for (const double share : {0.3, 0.45, 0.1}) {
     std::vector<Point> inner(n);
     bool inside = true;
     for (int i = 0; i < n && inside; ++i) {
       inner[i] = inner_point(walk, work, i, share);
       inside = std::isfinite(inner[i].x) && std::isfinite(inner[i].y) && in_wedge(at(i - 1), at(i), at(i + 1), inner[i]);
     }
-    if (!inside) continue;
-    // Inner topologies: the best soft quadrangulation of the inner loop as
-    // placed, then fans from a few apices.
-    std::vector<std::vector<std::array<int, 4>>> topologies;
-    topologies.push_back(best_soft_quads(inner));
+    if (inside) starts.push_back(std::move(inner));
+  }
+  // The ring, the inner quads, then the new nodes moved until every corner
+  // holds. The rounded shoelace area is not required: quads this thin are
+  // mostly below its rounding error (check_mesh is exact and decides).
+  auto attempt = [&](const std::vector<Point>& inner, const std::vector<std::array<int, 4>>& topology) {
+    if (topology.empty()) return false;
+    std::vector<NodeId> c(n);
+    for (int i = 0; i < n; ++i) c[i] = work.add_node(inner[i], work.spacing[walk[i]], false, 4);
+    for (int i = 0; i < n; ++i) work.quads.push_back({walk[i], walk[(i + 1) % n], c[(i + 1) % n], c[i]});
+    for (const auto& q : topology) work.quads.push_back({c[q[0]], c[q[1]], c[q[2]], c[q[3]]});
+    bool ok = place_free_nodes(work, nodes, quads, false);
+    for (int i = 0; i < n && ok; ++i) ok = in_wedge(at(i - 1), at(i), at(i + 1), work.pts[c[i]]);
+    if (!ok) roll_back(work, nodes, quads);
+    return ok;
+  };
+  // Inner topologies: the best-shaped quadrangulation of the inner loop as
+  // first placed (for every start), then fans from a few apices.
+  for (const auto& inner : starts)
+    if (attempt(inner, best_soft_quads(inner))) return true;
+  for (const auto& inner : starts)
     for (int a = 0; a < std::min(n, kFanApices); ++a) {
       const int apex = a * n / std::min(n, kFanApices);
       std::vector<std::array<int, 4>> fan;
       for (int k = 1; k + 2 < n; k += 2) fan.push_back({apex, (apex + k) % n, (apex + k + 1) % n, (apex + k + 2) % n});
-      topologies.push_back(std::move(fan));
+      if (attempt(inner, fan)) return true;
     }
-    for (const auto& topology : topologies) {
-      if (topology.empty()) continue;
-      for (const bool shoelace : {true, false}) {
-        std::vector<NodeId> c(n);
-        for (int i = 0; i < n; ++i) c[i] = work.add_node(inner[i], work.spacing[walk[i]], false, 4);
-        for (int i = 0; i < n; ++i) work.quads.push_back({walk[i], walk[(i + 1) % n], c[(i + 1) % n], c[i]});
-        for (const auto& q : topology) work.quads.push_back({c[q[0]], c[q[1]], c[q[2]], c[q[3]]});
-        bool ok = place_free_nodes(work, nodes, quads, shoelace);
-        for (int i = 0; i < n && ok; ++i) ok = in_wedge(at(i - 1), at(i), at(i + 1), work.pts[c[i]]);
-        if (ok) return true;
-        roll_back(work, nodes, quads);
-      }
-    }
-  }
   return false;
 }
 

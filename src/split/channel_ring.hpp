@@ -13,8 +13,10 @@ namespace quadsplit::detail {
 /// l[i], l[i+1], c[i+1], c[i] (c[i] a new node inside the wedge at l[i]) and
 /// quads over the inner loop c[0..n-1] (the best-shaped quadrangulation of
 /// its first placement, or fans); the loop's own edges get no
-/// node. Every quad is strictly convex exactly and in rounded arithmetic
-/// (place_free_nodes decides), every new node is surrounded once. Appends
+/// node. Every quad is strictly convex exactly and with positive naive cross
+/// products at its corners (place_free_nodes decides; the rounded shoelace
+/// area is not required, quads this thin are mostly below its rounding
+/// error), every new node is surrounded once. Appends
 /// nodes and quads to `work`; false (nothing appended) if no placement works.
 bool quadrangulate_by_ring(const Walk& walk, WorkMesh& work);
 
