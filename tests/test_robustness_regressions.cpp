@@ -99,13 +99,14 @@ TEST(Regression, TouchingHolesOffsetChannelsByFreeNodePlacement) {
 // one and 3 on the other): no triangulation's new nodes fit, nor do quads
 // from the loop's own nodes; a ring of quads with one new node per loop node
 // and the inner loop quadrangulated (split/channel_ring.hpp) does. Seeds
-// 2382 (a loop of 36 nodes) and 2429 (46 nodes, scale 3.5e-5, offset 8.5)
-// failed the same way.
+// 2382 (a loop of 36 nodes), 2429 (46 nodes, scale 3.5e-5, offset 8.5) and
+// 2954 (8 nodes, scale 3.4e-3, offset 2.7e3) failed the same way.
 TEST(Regression, TouchingHolesChannelByRingOfQuads) {
   expect_valid_mesh("touching_holes_712_ring.poly");
   expect_valid_mesh("touching_holes_977_ring.poly");
   expect_valid_mesh("touching_holes_2382_ring.poly");
   expect_valid_mesh("touching_holes_2429_ring.poly");
+  expect_valid_mesh("touching_holes_2954_ring.poly");
 }
 
 // A needle spike from the side of a unit square whose base is 2 ulps wide:
