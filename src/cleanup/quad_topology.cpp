@@ -4,56 +4,81 @@
 #include <cmath>
 #include <cstddef>
 
+#include "smooth/parallel_ranges.hpp"
+
 namespace quadsplit::detail {
 
-QuadTopology::QuadTopology(WorkMesh& w) : work(w) {
+QuadTopology::QuadTopology(WorkMesh& w, int threads) : work(w) {
   const std::size_t nq = w.quads.size(), nv = w.size();
+  // Chunks of nodes (and of half-edges) in parallel; each chunk writes only
+  // its own entries, in the order the serial build would, so the arrays do
+  // not depend on the thread count.
+  constexpr std::size_t kQuadsPerThread = 50000;  // below this a thread costs more than it saves
+  const std::size_t chunks = chunk_count(nq, threads, kQuadsPerThread);
   twin = HugePageArray<std::int32_t>(4 * nq);
-  for (std::size_t h = 0; h < 4 * nq; ++h) twin[h] = -1;
   dead.assign(nq, 0);
-  corner.assign(nv, -1);
-  valence.assign(nv, 0);
-  free.assign(nv, 0);
-  // Half-edges leaving each node, in compressed rows; a half-edge a->b finds
-  // its twin b->a among the few leaving b.
+  corner.resize(nv);
+  valence.resize(nv);
+  free.resize(nv);
+  wanted.resize(nv);
+  // Half-edges leaving each node, in compressed rows (ascending: quad
+  // order); a half-edge a->b finds its twin b->a among the few leaving b.
+  // Chunk k owns the nodes [nv k / chunks, nv (k+1) / chunks): it reads
+  // every quad but counts and fills only its own rows.
   std::vector<std::int32_t> start(nv + 1, 0);
-  for (const Quad& q : w.quads)
-    for (NodeId v : q) ++start[v + 1];
+  const auto owned = [&](auto&& per_corner) {
+    for_chunks(nv, chunks, [&](std::size_t vb, std::size_t ve, std::size_t) {
+      const auto lo = static_cast<NodeId>(vb), hi = static_cast<NodeId>(ve);
+      for (std::size_t q = 0; q < nq; ++q) {
+        const Quad& quad = w.quads[q];
+        for (int k = 0; k < 4; ++k)
+          if (quad[k] >= lo && quad[k] < hi) per_corner(quad[k], q, k);
+      }
+    });
+  };
+  owned([&](NodeId v, std::size_t, int) { ++start[static_cast<std::size_t>(v) + 1]; });
   for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
   HugePageArray<std::int32_t> leaving(static_cast<std::size_t>(start[nv]));
   {
     std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t q = 0; q < nq; ++q)
-      for (int k = 0; k < 4; ++k) leaving[fill[w.quads[q][k]]++] = static_cast<std::int32_t>(4 * q + k);
+    owned([&](NodeId v, std::size_t q, int k) { leaving[fill[v]++] = static_cast<std::int32_t>(4 * q + k); });
   }
-  for (std::size_t h = 0; h < 4 * nq; ++h) {
-    const NodeId a = from(static_cast<std::int32_t>(h)), b = to(static_cast<std::int32_t>(h));
-    corner[a] = static_cast<std::int32_t>(h);
-    for (std::int32_t i = start[b]; i < start[b + 1]; ++i)
-      if (to(leaving[i]) == a) twin[h] = leaving[i];
-  }
-  // A node is interior if no edge at it lacks a twin; its valence is then its quad count.
-  std::vector<std::uint8_t> on_boundary(nv, 0);
-  for (std::size_t h = 0; h < 4 * nq; ++h)
-    if (twin[h] < 0) on_boundary[from(static_cast<std::int32_t>(h))] = on_boundary[to(static_cast<std::int32_t>(h))] = 1;
-  wanted.assign(nv, 4.0f);
-  for (std::size_t v = 0; v < nv; ++v) {
-    valence[v] = start[v + 1] - start[v];
-    if (corner[v] < 0 || w.fixed[v] || on_boundary[v]) continue;
-    free[v] = 1;
-  }
-  // The angle sum at every other node (boundary or fixed): a pass over the few corners there.
-  std::vector<double> angle(nv, 0.0);
-  for (std::size_t q = 0; q < nq; ++q)
-    for (int k = 0; k < 4; ++k) {
-      const NodeId v = w.quads[q][k];
-      if (free[v]) continue;
-      const Point &p = w.pts[v], &a = w.pts[w.quads[q][(k + 1) & 3]], &b = w.pts[w.quads[q][(k + 3) & 3]];
-      const double ux = a.x - p.x, uy = a.y - p.y, vx = b.x - p.x, vy = b.y - p.y;
-      angle[v] += std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);
+  for_chunks(4 * nq, chunks, [&](std::size_t hb, std::size_t he, std::size_t) {
+    for (std::size_t h = hb; h < he; ++h) {
+      const NodeId a = from(static_cast<std::int32_t>(h)), b = to(static_cast<std::int32_t>(h));
+      std::int32_t t = -1;
+      for (std::int32_t i = start[b]; i < start[b + 1]; ++i)
+        if (to(leaving[i]) == a) t = leaving[i];
+      twin[h] = t;
     }
-  for (std::size_t v = 0; v < nv; ++v)
-    if (!free[v] && corner[v] >= 0) wanted[v] = static_cast<float>(angle[v] / (0.5 * 3.14159265358979323846));
+  });
+  // Per node: a half-edge leaving it (the last), its quad count, whether it
+  // is interior (no edge at it lacks a twin: neither one leaving it nor the
+  // one entering it in each of its quads) and free, and for every other
+  // node the angle sum, added in quad order.
+  for_chunks(nv, chunks, [&](std::size_t vb, std::size_t ve, std::size_t) {
+    for (std::size_t v = vb; v < ve; ++v) {
+      const std::int32_t b = start[v], e = start[v + 1];
+      corner[v] = e > b ? leaving[e - 1] : -1;
+      valence[v] = e - b;
+      bool on_boundary = false;
+      for (std::int32_t i = b; i < e && !on_boundary; ++i)
+        on_boundary = twin[leaving[i]] < 0 || twin[prev(leaving[i])] < 0;
+      free[v] = corner[v] >= 0 && !w.fixed[v] && !on_boundary ? 1 : 0;
+      wanted[v] = 4.0f;
+      if (free[v] || corner[v] < 0) continue;
+      double angle = 0.0;
+      for (std::int32_t i = b; i < e; ++i) {
+        const std::int32_t h = leaving[i];
+        const Quad& quad = w.quads[h >> 2];
+        const int k = h & 3;
+        const Point &p = w.pts[v], &pa = w.pts[quad[(k + 1) & 3]], &pb = w.pts[quad[(k + 3) & 3]];
+        const double ux = pa.x - p.x, uy = pa.y - p.y, vx = pb.x - p.x, vy = pb.y - p.y;
+        angle += std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);
+      }
+      wanted[v] = static_cast<float>(angle / (0.5 * 3.14159265358979323846));
+    }
+  });
 }
 
 void QuadTopology::fan(NodeId v, std::vector<std::int32_t>& out) const {

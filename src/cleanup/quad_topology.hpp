@@ -16,7 +16,9 @@ namespace quadsplit::detail {
 /// the mesh boundary). Every change goes through set_* so that it can be undone.
 class QuadTopology {
  public:
-  explicit QuadTopology(WorkMesh& work);
+  /// threads > 1 (0: every core) builds a large mesh's tables in that many
+  /// ranges; the tables are the same for every thread count.
+  explicit QuadTopology(WorkMesh& work, int threads = 1);
 
   WorkMesh& work;
   HugePageArray<std::int32_t> twin;   ///< 4 per quad
