@@ -39,7 +39,7 @@ constexpr int kHighValenceStep = 48;
 class Cleanup {
  public:
   Cleanup(WorkMesh& work, double mesh_min, const CleanupRules& rules, int threads)
-      : t_(work), rules_(rules), threads_(threads) {
+      : t_(work, threads), rules_(rules), threads_(threads) {
     double m = mesh_min;
     if (m < -1.0) {
       m = 2.0;
