@@ -143,7 +143,7 @@ double check_quad_estimate(const detail::PreparedDomain& prep, const detail::Wor
 QuadMesh mesh_scaled(const Domain& domain, const MeshOptions& options) {
   const auto t0 = Clock::now();
   detail::WorkMesh work;
-  const detail::PreparedDomain prep = detail::prepare_domain(domain, work);
+  const detail::PreparedDomain prep = detail::prepare_domain(domain, work, options.threads);
   const double estimate = check_quad_estimate(prep, work, options);
   // The split variants need the work mesh as it was before splitting; it is
   // kept only where they may apply (a small copy: input nodes only).

@@ -16,6 +16,7 @@
 #include "geometry/segment_grid.hpp"
 #include "geometry/wedge.hpp"
 #include "quadsplit/errors.hpp"
+#include "smooth/parallel_ranges.hpp"
 
 namespace quadsplit::detail {
 namespace {
@@ -45,9 +46,87 @@ double bisect_error(const WorkMesh& work, const Occurrence& o, const Point& q) {
   return std::fabs(theta - 2 * a) / theta;
 }
 
+// The occurrences' points in a uniform grid, for nearest-neighbour queries
+// that only read it (so they may run on threads at once).
+class OccurrenceGrid {
+ public:
+  OccurrenceGrid(const WorkMesh& work, const std::vector<Occurrence>& occ, const Point& lo, const Point& hi)
+      : lo_(lo) {
+    const double w = std::max(hi.x - lo.x, 1e-300), h = std::max(hi.y - lo.y, 1e-300);
+    const double n = static_cast<double>(std::max<std::size_t>(occ.size(), 1));
+    cell_ = std::sqrt(w * h / n) * 2.0;  // about four points per cell on a boundary-heavy bounding box
+    if (!(cell_ > 0.0) || !std::isfinite(cell_)) cell_ = std::max(w, h);
+    nx_ = std::clamp(static_cast<int>(w / cell_) + 1, 1, 1 << 12);
+    ny_ = std::clamp(static_cast<int>(h / cell_) + 1, 1, 1 << 12);
+    cell_ = std::max(w / nx_, h / ny_) * (1.0 + 1e-9);
+    start_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_) + 1, 0);
+    std::vector<std::int32_t> cell_of(occ.size());
+    for (std::size_t i = 0; i < occ.size(); ++i) {
+      const Point& p = work.pts[occ[i].node];
+      cell_of[i] = static_cast<std::int32_t>(index(cx(p.x), cy(p.y)));
+      ++start_[static_cast<std::size_t>(cell_of[i]) + 1];
+    }
+    for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+    items_.resize(occ.size());
+    std::vector<std::int32_t> fill(start_.begin(), start_.end() - 1);
+    for (std::size_t i = 0; i < occ.size(); ++i)
+      items_[static_cast<std::size_t>(fill[static_cast<std::size_t>(cell_of[i])]++)] = {
+          work.pts[occ[i].node], static_cast<std::int32_t>(i), occ[i].walk};
+  }
+
+  // The k occurrences j not on `walk` for which admit(j) holds that are
+  // nearest to p (by (distance, j)), nearest first, in `out`: rings of
+  // cells around p's until the k-th found is nearer than any unvisited cell.
+  template <class Admit>
+  void nearest(std::int32_t walk, const Point& p, std::size_t k, std::vector<std::pair<double, std::int32_t>>& out,
+               Admit&& admit) const {
+    out.clear();
+    const int x0 = cx(p.x), y0 = cy(p.y);
+    const int last = std::max({x0, nx_ - 1 - x0, y0, ny_ - 1 - y0});
+    auto visit = [&](int x, int y) {
+      if (x < 0 || y < 0 || x >= nx_ || y >= ny_) return;
+      const std::size_t c = index(x, y);
+      for (std::int32_t t = start_[c]; t < start_[c + 1]; ++t) {
+        const Item& it = items_[static_cast<std::size_t>(t)];
+        if (it.walk == walk) continue;
+        const std::pair<double, std::int32_t> cand{std::hypot(it.p.x - p.x, it.p.y - p.y), it.occ};
+        if (out.size() == k && !(cand < out.back())) continue;
+        if (!admit(it.occ)) continue;
+        if (out.size() == k) out.pop_back();
+        out.insert(std::upper_bound(out.begin(), out.end(), cand), cand);
+      }
+    };
+    for (int m = 0; m <= last; ++m) {
+      // Cells at ring m are at least (m - 1) cells from p (with a margin for rounding).
+      if (k == 0 || (out.size() == k && out.back().first < (m - 1.5) * cell_)) break;
+      if (m == 0) {
+        visit(x0, y0);
+        continue;
+      }
+      for (int x = x0 - m; x <= x0 + m; ++x) visit(x, y0 - m), visit(x, y0 + m);
+      for (int y = y0 - m + 1; y <= y0 + m - 1; ++y) visit(x0 - m, y), visit(x0 + m, y);
+    }
+  }
+
+ private:
+  struct Item {
+    Point p;
+    std::int32_t occ, walk;
+  };
+  int cx(double x) const { return std::clamp(static_cast<int>(std::floor((x - lo_.x) / cell_)), 0, nx_ - 1); }
+  int cy(double y) const { return std::clamp(static_cast<int>(std::floor((y - lo_.y) / cell_)), 0, ny_ - 1); }
+  std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(x); }
+  Point lo_;
+  double cell_ = 1.0;
+  int nx_ = 1, ny_ = 1;
+  std::vector<std::int32_t> start_;
+  std::vector<Item> items_;
+};
+
 class BridgeBuilder {
  public:
-  BridgeBuilder(PlanarGraph& g, WorkMesh& work) : g_(g), work_(work), edges_(g.lo, g.hi, g.edges.size()) {
+  BridgeBuilder(PlanarGraph& g, WorkMesh& work, int threads)
+      : g_(g), work_(work), threads_(threads), edges_(g.lo, g.hi, g.edges.size()) {
     for (std::size_t e = 0; e < g.edges.size(); ++e)
       edges_.insert(static_cast<std::int32_t>(e), work.pts[g.edges[e].a], work.pts[g.edges[e].b]);
     segments_.reserve(g.edges.size());
@@ -116,35 +195,28 @@ class BridgeBuilder {
   }
 
   // For each occurrence on an inner walk, the k nearest admissible
-  // occurrences of other walks (by growing a search box).
+  // occurrences of other walks, nearest first (ties: lower index): each
+  // inner occurrence on its own, in ranges of them on threads; the result
+  // does not depend on the thread count.
   std::vector<Candidate> nearest_candidates(std::size_t k) {
-    SegmentGrid points(g_.lo, g_.hi, occ_.size());
-    for (std::size_t i = 0; i < occ_.size(); ++i) {
-      const Point& p = work_.pts[occ_[i].node];
-      points.insert(static_cast<std::int32_t>(i), p, p);
-    }
-    const double diag = std::hypot(g_.hi.x - g_.lo.x, g_.hi.y - g_.lo.y);
-    std::vector<Candidate> out;
-    std::vector<std::pair<double, std::int32_t>> near;
-    for (std::size_t i = 0; i < occ_.size(); ++i) {
-      if (occ_[i].walk == 0) continue;  // the outer walk is only a target
-      const Point& p = work_.pts[occ_[i].node];
-      double r = std::max(points.cell_size(), 2.0 * work_.spacing[occ_[i].node]);
-      while (true) {
-        near.clear();
-        points.query_box({p.x - r, p.y - r}, {p.x + r, p.y + r}, [&](std::int32_t j) {
-          if (occ_[j].walk == occ_[i].walk) return;
-          const Point& q = work_.pts[occ_[j].node];
-          const double d = std::hypot(q.x - p.x, q.y - p.y);
-          if (d <= r && wedges_admit(occ_[i], occ_[j])) near.push_back({d, j});
-        });
-        if (near.size() >= k || r > 2.0 * diag) break;
-        r *= 2.0;
+    const OccurrenceGrid grid(work_, occ_, g_.lo, g_.hi);
+    std::vector<std::size_t> inner;
+    for (std::size_t i = 0; i < occ_.size(); ++i)
+      if (occ_[i].walk != 0) inner.push_back(i);  // the outer walk is only a target
+    constexpr std::size_t kPerThread = 2000;
+    const std::size_t chunks = chunk_count(inner.size(), threads_, kPerThread);
+    std::vector<std::vector<Candidate>> parts(chunks);
+    for_chunks(inner.size(), chunks, [&](std::size_t b, std::size_t e, std::size_t c) {
+      std::vector<std::pair<double, std::int32_t>> near;
+      for (std::size_t t = b; t < e; ++t) {
+        const std::size_t i = inner[t];
+        grid.nearest(occ_[i].walk, work_.pts[occ_[i].node], k, near,
+                     [&](std::int32_t j) { return wedges_admit(occ_[i], occ_[j]); });
+        for (const auto& [d, j] : near) parts[c].push_back(make(static_cast<std::int32_t>(i), j));
       }
-      std::sort(near.begin(), near.end());
-      for (std::size_t t = 0; t < std::min(k, near.size()); ++t)
-        out.push_back(make(static_cast<std::int32_t>(i), near[t].second));
-    }
+    });
+    std::vector<Candidate> out;
+    for (const std::vector<Candidate>& part : parts) out.insert(out.end(), part.begin(), part.end());
     return out;
   }
 
@@ -212,6 +284,7 @@ class BridgeBuilder {
 
   PlanarGraph& g_;
   WorkMesh& work_;
+  int threads_ = 1;
   SegmentGrid edges_;
   std::vector<std::pair<NodeId, NodeId>> segments_;
   std::vector<std::pair<NodeId, NodeId>> bridges_;
@@ -221,7 +294,7 @@ class BridgeBuilder {
 
 }  // namespace
 
-void bridge_inner_walks(PlanarGraph& g, WorkMesh& work, const FaceWalks& fw, const FaceClasses& fc) {
+void bridge_inner_walks(PlanarGraph& g, WorkMesh& work, const FaceWalks& fw, const FaceClasses& fc, int threads) {
   std::vector<std::vector<std::int32_t>> inner_of(fw.walks.size());
   bool any = false;
   for (std::size_t w = 0; w < fw.walks.size(); ++w)
@@ -230,7 +303,7 @@ void bridge_inner_walks(PlanarGraph& g, WorkMesh& work, const FaceWalks& fw, con
       any = true;
     }
   if (!any) return;
-  BridgeBuilder builder(g, work);
+  BridgeBuilder builder(g, work, threads);
   for (std::size_t f = 0; f < fw.walks.size(); ++f) {
     if (inner_of[f].empty()) continue;
     std::vector<std::int32_t> walks{static_cast<std::int32_t>(f)};

@@ -68,8 +68,10 @@ FaceClasses classify_faces(const PlanarGraph& g, const WorkMesh& work, const Fac
 
 /// Joins every inner walk of a domain face to its outer walk by bridge edges
 /// (with nodes on them), chosen short and visible; adds them to the graph.
+/// threads > 1 (0: every core) searches the candidates on that many threads
+/// (the same bridges for every count).
 void bridge_inner_walks(PlanarGraph& g, WorkMesh& work, const FaceWalks& fw,
-                        const FaceClasses& fc);
+                        const FaceClasses& fc, int threads = 1);
 
 /// True if p is inside the closed walk (even-odd crossing rule, exact); p
 /// must not lie on the walk.

@@ -28,7 +28,7 @@ int ideal_elements(double theta) {
 
 }  // namespace
 
-PreparedDomain prepare_domain(const Domain& domain, WorkMesh& work) {
+PreparedDomain prepare_domain(const Domain& domain, WorkMesh& work, int threads) {
   for (std::size_t k = 0; k < domain.size_sources.size(); ++k) {
     const SizeSource& s = domain.size_sources[k];
     const std::string where = "size source " + std::to_string(k + 1);
@@ -41,7 +41,7 @@ PreparedDomain prepare_domain(const Domain& domain, WorkMesh& work) {
   FaceWalks fw = trace_face_walks(g, work);
   FaceClasses fc = classify_faces(g, work, fw, domain.hole_points);
   const std::size_t input_edges = g.edges.size();
-  bridge_inner_walks(g, work, fw, fc);
+  bridge_inner_walks(g, work, fw, fc, threads);
   if (g.edges.size() != input_edges) {
     fw = trace_face_walks(g, work);
     fc = classify_faces(g, work, fw, {});

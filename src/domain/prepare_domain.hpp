@@ -18,7 +18,8 @@ struct PreparedDomain {
 };
 
 /// Validates the domain, fills `work` with its nodes (and the nodes of hole
-/// bridges), and returns one walk per face. Throws InputError.
-PreparedDomain prepare_domain(const Domain& domain, WorkMesh& work);
+/// bridges), and returns one walk per face. Throws InputError. threads > 1
+/// (0: every core) searches the bridges on threads; the same result.
+PreparedDomain prepare_domain(const Domain& domain, WorkMesh& work, int threads = 1);
 
 }  // namespace quadsplit::detail
