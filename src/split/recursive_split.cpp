@@ -5,10 +5,13 @@
 #include <atomic>
 #include <cmath>
 #include <condition_variable>
+#include <deque>
+#include <memory>
 #include <exception>
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <utility>
 
 #include "domain/planar_graph.hpp"
 #include "geometry/convex_quad.hpp"
@@ -77,18 +80,20 @@ void fallback(const Walk& walk, WorkMesh& work, SplitStats& stats) {
 
 
 // Splits loops from `stack` (last first) into `work` until only quads are
-// left, except that loops for which set_aside(walk) is true go to `tasks`
-// instead, in the order they are met.
-template <class SetAside>
+// left, except that loops for which set_aside(walk) is true go to
+// on_task(Pending&&) instead, in the order they are met.
+template <class SetAside, class OnTask, class Between>
 void split_loops(std::vector<Pending>& stack, WorkMesh& work, const MeshOptions& options, double diagonal,
-                 SplitStats& stats, SetAside set_aside, std::vector<Pending>* tasks) {
-  while (!stack.empty()) {
+                 SplitStats& stats, SetAside set_aside, OnTask on_task, Between between) {
+  for (;;) {
+    between(std::as_const(stack));
+    if (stack.empty()) break;
     Pending item = std::move(stack.back());
     stack.pop_back();
     const Walk& walk = item.walk;
     const int n = static_cast<int>(walk.size());
-    if (tasks && set_aside(walk)) {
-      tasks->push_back(std::move(item));
+    if (set_aside(walk)) {
+      on_task(std::move(item));
       continue;
     }
     if (n == 4) {
@@ -167,7 +172,8 @@ TaskResult run_task(Pending item, const WorkMesh& base, const MeshOptions& optio
     r.local.size_sources = base.size_sources;
     std::vector<Pending> stack;
     stack.push_back(std::move(item));
-    split_loops(stack, r.local, options, diagonal, r.stats, [](const Walk&) { return false; }, nullptr);
+    split_loops(stack, r.local, options, diagonal, r.stats, [](const Walk&) { return false; }, [](Pending&&) {},
+                [](const std::vector<Pending>&) {});
   } catch (...) {
     r.error = std::current_exception();
   }
@@ -220,9 +226,193 @@ void merge(TaskResult& r, const WorkMesh& base_mesh, WorkMesh& work, SplitStats&
   r = TaskResult{};
 }
 
+// After the first task, the whole mesh is expected to need what it made
+// times the tasks' sum of squared loop sizes over its own (quads grow
+// with the area), with a margin (at most 16 times the first task per task). Reserved at
+// once, the arrays are not copied again and again as they grow; untouched
+// reserved memory costs no physical memory. (Capacity only: never the mesh.)
+struct Expectation {
+  double task_square_sum = 0.0, first_square = 1.0, tasks = 0.0;
+  std::size_t nodes = 0, quads = 0;
+  template <class Tasks>
+  explicit Expectation(const Tasks& walks) {
+    for (const auto& t : walks) task_square_sum += static_cast<double>(t.walk.size()) * static_cast<double>(t.walk.size());
+    if (!walks.empty())
+      first_square = static_cast<double>(walks.front().walk.size()) * static_cast<double>(walks.front().walk.size());
+    tasks = static_cast<double>(walks.size());
+  }
+  void after_first(std::size_t base, const WorkMesh& work) {
+    const double scale = std::min(16.0 * tasks, 1.1 * task_square_sum / first_square);
+    nodes = base + static_cast<std::size_t>(scale * static_cast<double>(work.size() - base));
+    quads = static_cast<std::size_t>(scale * static_cast<double>(work.quads.size()));
+  }
+};
+
+// The nodes of `work` (no quads): the base a task set aside now starts from.
+std::shared_ptr<const WorkMesh> node_snapshot(const WorkMesh& work) {
+  auto m = std::make_shared<WorkMesh>();
+  m->pts = work.pts;
+  m->spacing = work.spacing;
+  m->fixed = work.fixed;
+  m->ideal_valence = work.ideal_valence;
+  m->valence = work.valence;
+  m->clearance = work.clearance;
+  m->size_sources = work.size_sources;
+  return m;
+}
+
+// True if a task of `walk` run from `early` meshes as it would from `late`
+// (the same mesh after more splits, which only append nodes and add
+// valence): a task reads of the nodes before its own only its walk's, and
+// of them only what the splits may change is their valence (their points
+// are compared too, to be safe). Its new nodes are numbered after the base,
+// whatever its size, in the same order.
+bool same_walk_state(const Walk& walk, const WorkMesh& early, const WorkMesh& late) {
+  for (NodeId v : walk)
+    if (early.valence[v] != late.valence[v] || early.pts[v].x != late.pts[v].x || early.pts[v].y != late.pts[v].y)
+      return false;
+  return true;
+}
+
 int thread_count(int requested, std::size_t tasks) {
   unsigned t = requested > 0 ? static_cast<unsigned>(requested) : std::max(1u, std::thread::hardware_concurrency());
   return static_cast<int>(std::min<std::size_t>(t, std::max<std::size_t>(tasks, 1)));
+}
+
+// split_all with threads: a task starts on a worker while the top-level
+// splits go on, as soon as no loop still to split shares a node with its
+// walk (only those splits change its nodes: a line ending on one adds to
+// its valence), from the nodes made so far. It then meshes as it would from
+// the final base (the serial order), only its new nodes are numbered from
+// a lower base; they are merged in task order, renumbered.
+template <class SetAside>
+SplitStats split_all_parallel(std::vector<Pending>& stack, WorkMesh& work, const MeshOptions& options,
+                              double diagonal, SetAside set_aside, int threads) {
+  struct Job {
+    Pending item;
+    Walk walk;  // a copy, to check the walk's state at the end
+    std::shared_ptr<const WorkMesh> base;
+    std::optional<TaskResult> result;
+  };
+  SplitStats stats;
+  std::deque<Job> jobs;            // in task order (stable addresses as it grows)
+  std::vector<std::size_t> queue;  // jobs that may start, in the order they may
+  std::vector<std::size_t> waiting;  // jobs set aside whose walk may still change
+  std::mutex mutex;
+  std::condition_variable ready;
+  std::size_t taken = 0;  // queue entries a worker has taken (under mutex)
+  bool closed = false, stop = false;
+  MeshPool meshes;
+  auto worker = [&] {
+    for (;;) {
+      Job* job = nullptr;
+      Pending item;
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        ready.wait(lock, [&] { return stop || taken < queue.size() || closed; });
+        if (stop || taken >= queue.size()) return;
+        job = &jobs[queue[taken++]];
+        item = std::move(job->item);
+      }
+      TaskResult r = run_task(std::move(item), *job->base, options, diagonal, meshes);
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        job->result = std::move(r);
+      }
+      ready.notify_all();
+    }
+  };
+  std::vector<std::thread> pool;
+  pool.reserve(static_cast<std::size_t>(threads));
+  auto finish = [&](bool abort) {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      closed = true;
+      stop = stop || abort;
+    }
+    ready.notify_all();
+    for (std::thread& t : pool) t.join();
+    pool.clear();
+  };
+  std::vector<std::uint32_t> on_stack;  // == epoch: the node is on a loop still to split
+  std::uint32_t epoch = 0;
+  auto release = [&](const std::vector<Pending>& left) {
+    if (waiting.empty()) return;
+    ++epoch;
+    on_stack.resize(work.size(), 0);
+    for (const Pending& p : left)
+      for (NodeId v : p.walk) on_stack[v] = epoch;
+    std::shared_ptr<const WorkMesh> base;
+    std::size_t kept = 0;
+    for (std::size_t j : waiting) {
+      bool settled = true;
+      for (NodeId v : jobs[j].walk)
+        if (on_stack[v] == epoch) {
+          settled = false;
+          break;
+        }
+      if (!settled) {
+        waiting[kept++] = j;
+        continue;
+      }
+      if (!base) base = node_snapshot(work);
+      std::lock_guard<std::mutex> lock(mutex);
+      jobs[j].base = base;
+      queue.push_back(j);
+    }
+    if (kept != waiting.size()) ready.notify_all();
+    waiting.resize(kept);
+  };
+  std::exception_ptr error;
+  try {
+    // This thread splits the top level meanwhile: one worker fewer until then.
+    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+    split_loops(
+        stack, work, options, diagonal, stats, set_aside,
+        [&](Pending&& t) {
+          std::lock_guard<std::mutex> lock(mutex);
+          waiting.push_back(jobs.size());
+          Walk copy = t.walk;
+          jobs.push_back({std::move(t), std::move(copy), nullptr, std::nullopt});
+        },
+        release);
+    if (jobs.empty()) {
+      finish(false);
+      return stats;
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      closed = true;
+    }
+    pool.emplace_back(worker);
+    // Merge in task order as each is done. (The check is a safety net: a
+    // task whose walk did change after all is run again from the final base.)
+    const WorkMesh frozen = work;
+    Expectation expect(jobs);
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      TaskResult r;
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        ready.wait(lock, [&] { return jobs[i].result.has_value(); });
+        r = std::move(*jobs[i].result);
+        jobs[i].result.reset();
+      }
+      const WorkMesh* base = jobs[i].base.get();
+      if (!same_walk_state(jobs[i].walk, *base, frozen)) {
+        if (!r.error) meshes.give(std::move(r.local));
+        r = run_task(Pending{jobs[i].walk, jobs[i].item.depth}, frozen, options, diagonal, meshes);
+        base = &frozen;
+      }
+      merge(r, *base, work, stats, meshes, expect.nodes, expect.quads);
+      if (i == 0) expect.after_first(base->size(), work);
+      jobs[i].base.reset();
+    }
+  } catch (...) {
+    error = std::current_exception();
+  }
+  finish(error != nullptr);
+  if (error) std::rethrow_exception(error);
+  return stats;
 }
 
 }  // namespace
@@ -247,80 +437,25 @@ SplitStats split_all(std::vector<Walk> loops, WorkMesh& work, const MeshOptions&
   std::size_t total = 0;
   for (const Walk& w : loops) total += w.size();
   const std::size_t task_nodes = std::max(kMinTaskNodes, total / kTaskFraction);
+  const auto set_aside = [&](const Walk& w) { return w.size() <= task_nodes; };
   std::vector<Pending> stack, tasks;
   for (auto it = loops.rbegin(); it != loops.rend(); ++it) stack.push_back({std::move(*it), 0});
-  split_loops(stack, work, options, diagonal, stats, [&](const Walk& w) { return w.size() <= task_nodes; }, &tasks);
+  const int threads = thread_count(options.threads, std::size_t{1} << 20);
+  if (threads > 1) return split_all_parallel(stack, work, options, diagonal, set_aside, threads);
+  split_loops(stack, work, options, diagonal, stats, set_aside, [&](Pending&& t) { tasks.push_back(std::move(t)); },
+              [](const std::vector<Pending>&) {});
   if (tasks.empty()) return stats;
 
   // Every task sees the same base (the nodes so far) and nothing of the
   // others; their results are appended in task order.
   const WorkMesh frozen = work;  // small: the input nodes and the first lines' nodes
-  const int threads = thread_count(options.threads, tasks.size());
   MeshPool meshes;
-  // After the first task, the whole mesh is expected to need what it made
-  // times the tasks' sum of squared loop sizes over its own (quads grow
-  // with the area), with a margin (at most 16 times the first task per task). Reserved at
-  // once, the arrays are not copied again and again as they grow; untouched
-  // reserved memory costs no physical memory.
-  double task_square_sum = 0.0;
-  for (const Pending& t : tasks) task_square_sum += static_cast<double>(t.walk.size()) * static_cast<double>(t.walk.size());
-  const double first_square = static_cast<double>(tasks.front().walk.size()) * static_cast<double>(tasks.front().walk.size());
-  std::size_t expect_nodes = 0, expect_quads = 0;
-  auto merge_next = [&](TaskResult& r, std::size_t i) {
-    merge(r, frozen, work, stats, meshes, expect_nodes, expect_quads);
-    if (i == 0) {
-      const double scale = std::min(16.0 * static_cast<double>(tasks.size()), 1.1 * task_square_sum / first_square);
-      expect_nodes = frozen.size() + static_cast<std::size_t>(scale * static_cast<double>(work.size() - frozen.size()));
-      expect_quads = static_cast<std::size_t>(scale * static_cast<double>(work.quads.size()));
-    }
-  };
-  if (threads <= 1) {
-    for (std::size_t i = 0; i < tasks.size(); ++i) {
-      TaskResult r = run_task(std::move(tasks[i]), frozen, options, diagonal, meshes);
-      merge_next(r, i);
-    }
-    return stats;
+  Expectation expect(tasks);
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    TaskResult r = run_task(std::move(tasks[i]), frozen, options, diagonal, meshes);
+    merge(r, frozen, work, stats, meshes, expect.nodes, expect.quads);
+    if (i == 0) expect.after_first(frozen.size(), work);
   }
-  // Workers take tasks in order; this thread merges each into `work` as
-  // soon as it and all before it are done (tasks read only `frozen`).
-  std::vector<std::optional<TaskResult>> results(tasks.size());
-  std::mutex mutex;
-  std::condition_variable ready;
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
-  auto worker = [&] {
-    for (;;) {
-      const std::size_t i = next.fetch_add(1);
-      if (i >= tasks.size() || stop.load()) return;
-      TaskResult r = run_task(std::move(tasks[i]), frozen, options, diagonal, meshes);
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        results[i] = std::move(r);
-      }
-      ready.notify_all();
-    }
-  };
-  std::vector<std::thread> pool;
-  pool.reserve(static_cast<std::size_t>(threads));
-  std::exception_ptr error;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-  for (std::size_t i = 0; i < tasks.size() && !error; ++i) {
-    TaskResult r;
-    {
-      std::unique_lock<std::mutex> lock(mutex);
-      ready.wait(lock, [&] { return results[i].has_value(); });
-      r = std::move(*results[i]);
-      results[i].reset();
-    }
-    try {
-      merge_next(r, i);
-    } catch (...) {
-      error = std::current_exception();
-      stop.store(true);
-    }
-  }
-  for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
   return stats;
 }
 
