@@ -277,6 +277,7 @@ KEPT_SECTIONS = (
     "## Parallel smoothing",
     "## Quality stages: cheaper trials, incremental clean-up passes, more parallel parts (session 5)",
     "## Mapped patches",
+    "## Two threads (session 6)",
 )
 
 

@@ -1,6 +1,8 @@
 // The parallel parts of the mapped-patch fill give the same grid for every
 // thread count (the renumbering of the result and the clean-up's parallel
-// first tests are covered by test_parallel_smoothing's whole-mesher test).
+// first tests are covered by test_parallel_smoothing's whole-mesher test);
+// so do the clean-up's topology tables, the hole bridges' candidate search
+// and the splitting whose tasks start during the top-level splits.
 
 #include <gtest/gtest.h>
 
@@ -10,8 +12,12 @@
 #include <optional>
 #include <vector>
 
+#include "cleanup/quad_topology.hpp"
 #include "core/work_mesh.hpp"
+#include "domain/prepare_domain.hpp"
+#include "quadsplit/mesh.hpp"
 #include "split/mapped_patch.hpp"
+#include "split/recursive_split.hpp"
 
 namespace quadsplit::detail {
 namespace {
@@ -122,6 +128,100 @@ TEST(ParallelMappedPatch, RefusesAFoldingGridWithThreadsToo) {
     EXPECT_EQ(t.size(), w.size()) << threads;
     EXPECT_TRUE(t.quads.empty()) << threads;
     EXPECT_EQ(t.valence, w.valence) << threads;
+  }
+}
+
+TEST(ParallelTopology, TheSameTablesForOneTwoAndThreeThreads) {
+  Walk walk;
+  WorkMesh w = annulus_loop(300, 500, 0.5 * std::numbers::pi, walk);  // 150,000 quads: 2 or 3 ranges
+  ASSERT_TRUE(fill_mapped_patch(walk, w, 1));
+  // Some inner nodes fixed: they are not free and get angle sums, like the boundary's.
+  for (std::size_t v = walk.size(); v < w.size(); v += 997) w.fixed[v] = 1;
+  const QuadTopology one(w, 1);
+  std::size_t boundary = 0, free_nodes = 0;
+  for (std::size_t h = 0; h < one.twin.size(); ++h) {
+    const std::int32_t t = one.twin[h];
+    if (t < 0) {
+      ++boundary;
+      continue;
+    }
+    ASSERT_EQ(one.twin[static_cast<std::size_t>(t)], static_cast<std::int32_t>(h));
+    ASSERT_EQ(one.from(t), one.to(static_cast<std::int32_t>(h)));
+  }
+  for (std::uint8_t f : one.free) free_nodes += f;
+  EXPECT_EQ(boundary, walk.size());  // each loop edge once
+  EXPECT_GT(free_nodes, 100000u);
+  EXPECT_FLOAT_EQ(one.wanted[walk[1]], 2.0f);  // a node along a straight side wants two quads
+  for (int threads : {2, 3, 0}) {
+    const QuadTopology t(w, threads);
+    ASSERT_EQ(t.twin.size(), one.twin.size());
+    for (std::size_t h = 0; h < one.twin.size(); ++h) ASSERT_EQ(t.twin[h], one.twin[h]) << threads << " half-edge " << h;
+    EXPECT_EQ(t.dead, one.dead) << threads;
+    EXPECT_EQ(t.corner, one.corner) << threads;
+    EXPECT_EQ(t.valence, one.valence) << threads;
+    EXPECT_EQ(t.free, one.free) << threads;
+    EXPECT_EQ(t.wanted, one.wanted) << threads;
+  }
+}
+
+// A 6 x 4 rectangle with rows x cols circular holes of `n` nodes each.
+Domain holes_domain(int rows, int cols, int n, int outer_per_side) {
+  Domain d;
+  Loop outer;
+  const double W = 6.0, H = 4.0;
+  for (int s = 0; s < 4; ++s)
+    for (int i = 0; i < outer_per_side; ++i) {
+      const double t = static_cast<double>(i) / outer_per_side;
+      const Point c[4] = {{W * t, 0}, {W, H * t}, {W * (1 - t), H}, {0, H * (1 - t)}};
+      outer.nodes.push_back(c[s]);
+    }
+  d.loops.push_back(outer);
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) {
+      Loop hole;
+      const double cx = W * (c + 0.5) / cols, cy = H * (r + 0.5) / rows, rad = 0.25 * std::min(W / cols, H / rows);
+      for (int k = n; k > 0; --k) {  // clockwise
+        const double a = 2.0 * std::numbers::pi * k / n + 0.1 * r + 0.05 * c;
+        hole.nodes.push_back({cx + rad * std::cos(a), cy + rad * std::sin(a)});
+      }
+      d.loops.push_back(hole);
+    }
+  return d;
+}
+
+TEST(ParallelBridges, TheSameBridgesForOneTwoAndThreeThreads) {
+  const Domain d = holes_domain(6, 6, 200, 60);  // 7,200 hole nodes: three ranges of the candidate search
+  WorkMesh one;
+  const PreparedDomain p1 = prepare_domain(d, one, 1);
+  ASSERT_EQ(p1.loops.size(), 1u);  // every hole bridged
+  EXPECT_GT(one.size(), 7200u + 240u);  // with bridge nodes
+  for (int threads : {2, 3, 0}) {
+    WorkMesh w;
+    const PreparedDomain p = prepare_domain(d, w, threads);
+    EXPECT_EQ(p.loops, p1.loops) << threads;
+    ASSERT_EQ(w.size(), one.size()) << threads;
+    EXPECT_EQ(std::memcmp(w.pts.data(), one.pts.data(), w.pts.size() * sizeof(Point)), 0) << threads;
+    EXPECT_EQ(w.valence, one.valence) << threads;
+  }
+}
+
+TEST(ParallelSplitting, TasksStartedDuringTheTopLevelSplitsGiveTheSameMesh) {
+  const Domain d = holes_domain(2, 3, 120, 200);  // loops of ~1,500 nodes: top-level splits, then tasks
+  WorkMesh base;
+  const PreparedDomain prep = prepare_domain(d, base, 1);
+  WorkMesh one = base;
+  MeshOptions o;
+  o.threads = 1;
+  split_all(prep.loops, one, o, prep.diagonal);
+  ASSERT_GT(one.quads.size(), 20000u);
+  for (int threads : {2, 3}) {
+    WorkMesh w = base;
+    o.threads = threads;
+    split_all(prep.loops, w, o, prep.diagonal);
+    ASSERT_EQ(w.size(), one.size()) << threads;
+    EXPECT_EQ(w.quads, one.quads) << threads;
+    EXPECT_EQ(std::memcmp(w.pts.data(), one.pts.data(), w.pts.size() * sizeof(Point)), 0) << threads;
+    EXPECT_EQ(w.valence, one.valence) << threads;
   }
 }
 
