@@ -6,6 +6,7 @@
 #include <thread>
 #include <utility>
 
+#include "cleanup/boundary_fan.hpp"
 #include "cleanup/topological_cleanup.hpp"
 #include "quadsplit/quality.hpp"
 #include "smooth/quality_stages.hpp"
@@ -56,6 +57,10 @@ void run_variant_stages(Run& run, const CleanupRules& rules, const MeshOptions& 
   rest.cleanup = false;
   rest.threads = 1;
   run.stages = improve_quality(run.work, rest);
+  if (!run.stages.empty()) {  // as improve_quality does with the clean-up on (its last stage)
+    run.stages.back().moves += boundary_fans(run.work).moves;
+    run.stages.back().min_sj_after = min_scaled_jacobian(run.work, 1);
+  }
   run.stages.insert(run.stages.begin(), cleanup);
   run.outcome = judge_final_quality(run.work);
   run.done = true;

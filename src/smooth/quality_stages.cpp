@@ -6,6 +6,7 @@
 #include <thread>
 #include <vector>
 
+#include "cleanup/boundary_fan.hpp"
 #include "cleanup/topological_cleanup.hpp"
 #include "quadsplit/quality.hpp"
 #include "smooth/node_rings.hpp"
@@ -104,7 +105,9 @@ std::vector<StageReport> improve_quality(WorkMesh& work, const MeshOptions& opti
     const bool everywhere = options.smoother == Smoother::optimize;
     const OptimizeStats s = optimize_worst_quality(work, *rings, everywhere ? options.smooth_sweeps : kOptimizeSweeps,
                                                    everywhere ? 1.0 : kOptimizeTarget, &cache, options.threads);
-    current = t.finish(s.moves);
+    // Boundary vertices near 180 degrees in one quad get a second (src/cleanup/boundary_fan.hpp).
+    const std::size_t fans = options.cleanup ? boundary_fans(work).moves : 0;
+    current = t.finish(s.moves + fans);
   }
   return stages;
 }

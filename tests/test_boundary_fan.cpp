@@ -1,0 +1,90 @@
+// Boundary fans (src/cleanup/boundary_fan.hpp): an input vertex near 180
+// degrees that lies in one quad gets a second one by an edge rotation.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "cleanup/boundary_fan.hpp"
+#include "core/work_mesh.hpp"
+#include "smooth/ring_quality.hpp"
+
+namespace quadsplit::detail {
+namespace {
+
+double min_quality(const WorkMesh& w) {
+  double m = 2.0;
+  for (const Quad& q : w.quads)
+    m = std::min(m, checked_quad_quality(w.pts[q[0]], w.pts[q[1]], w.pts[q[2]], w.pts[q[3]], w.clearance));
+  return m;
+}
+
+int quads_at(const WorkMesh& w, NodeId v) {
+  int n = 0;
+  for (const Quad& q : w.quads) n += static_cast<int>(std::count(q.begin(), q.end(), v));
+  return n;
+}
+
+// The hexagon b, p, x, y, q, r (counter-clockwise) cut by p-q: the input
+// vertex b (170 degrees) is a corner of (b, p, q, r) only. y lies on the
+// boundary but is no input vertex, so the diagonal b-y may be made.
+WorkMesh hexagon(Point y_at) {
+  WorkMesh w;
+  const NodeId b = w.add_node({0.0, 0.0}, 1.0, true, 2);
+  const NodeId p = w.add_node({1.0, 0.09}, 1.0, true, 2);
+  const NodeId x = w.add_node({1.2, 1.2}, 1.0, true, 2);
+  const NodeId y = w.add_node(y_at, 1.0, false, 2);
+  const NodeId q = w.add_node({-1.2, 1.2}, 1.0, true, 2);
+  const NodeId r = w.add_node({-1.0, 0.09}, 1.0, true, 2);
+  w.quads = {{b, p, q, r}, {p, x, y, q}};
+  w.clearance = 1e-6;
+  return w;
+}
+
+TEST(BoundaryFan, FlatInputVertexGetsTwoQuads) {
+  WorkMesh w = hexagon({0.0, 1.6});
+  const double before = min_quality(w);
+  ASSERT_LT(before, 0.5);  // the 170 degree corner
+  ASSERT_EQ(quads_at(w, 0), 1);
+  const std::vector<Point> pts = w.pts;
+  const BoundaryFanStats s = boundary_fans(w);
+  EXPECT_EQ(s.candidates, 1u);
+  EXPECT_EQ(s.moves, 1u);
+  EXPECT_EQ(quads_at(w, 0), 2);
+  EXPECT_EQ(w.quads.size(), 2u);
+  EXPECT_GT(min_quality(w), 0.5);
+  EXPECT_GT(min_quality(w), before);
+  for (std::size_t v = 0; v < w.size(); ++v) {  // boundary nodes never move
+    EXPECT_EQ(w.pts[v].x, pts[v].x);
+    EXPECT_EQ(w.pts[v].y, pts[v].y);
+  }
+}
+
+TEST(BoundaryFanGuard, RotationThatWouldMakeAnInvalidOrWorseQuadIsUndone) {
+  // y far to the left: (y, q, r, b) would not be convex at q. y far up: the
+  // new quads' worst corner (at y) is sharper than b's 170 degrees now.
+  for (const Point y : {Point{-2.0, 2.5}, Point{0.0, 8.0}}) {
+    WorkMesh w = hexagon(y);
+    const std::vector<Quad> quads = w.quads;
+    const double before = min_quality(w);
+    ASSERT_GT(before, 0.0);
+    const BoundaryFanStats s = boundary_fans(w);
+    EXPECT_GE(s.candidates, 1u);  // (x is a second one with y far up)
+    EXPECT_EQ(s.moves, 0u);
+    EXPECT_EQ(w.quads, quads);
+    EXPECT_EQ(min_quality(w), before);
+  }
+}
+
+TEST(BoundaryFan, NoCandidateNoChange) {
+  WorkMesh w = hexagon({0.0, 1.6});
+  w.pts[0] = {0.0, -0.6};  // b at about 118 degrees: one quad is what it wants
+  const std::vector<Quad> quads = w.quads;
+  const BoundaryFanStats s = boundary_fans(w);
+  EXPECT_EQ(s.candidates, 0u);
+  EXPECT_EQ(w.quads, quads);
+}
+
+}  // namespace
+}  // namespace quadsplit::detail
