@@ -28,7 +28,7 @@ void roll_back(WorkMesh& work, std::size_t nodes, std::size_t quads) {
 // distance from both edge lines of `share` times the distance from the node
 // to the nearest walk edge not at it (and at most a third of the way along
 // the shorter of its two edges).
-Point inner_point(const Walk& walk, const WorkMesh& work, int i, double share) {
+Point inner_point(const Walk& walk, const WorkMesh& work, int i, double share, bool by_edges) {
   const int n = static_cast<int>(walk.size());
   auto at = [&](int k) -> const Point& { return work.pts[walk[((k % n) + n) % n]]; };
   const Point &a = at(i - 1), &p = at(i), &b = at(i + 1);
@@ -52,6 +52,15 @@ Point inner_point(const Walk& walk, const WorkMesh& work, int i, double share) {
     room = std::min(room, distance_to_segment(p, at(e), at(e + 1)));
   }
   if (!std::isfinite(room)) room = std::min(l1, l2);
+  if (by_edges) {
+    // The clearance of the two edges at the node: the distance from each to
+    // the nearest walk node not on it (the ring quads on them must fit).
+    for (const int e : {i - 1, i}) {
+      const NodeId u = walk[((e % n) + n) % n], v = walk[(((e + 1) % n) + n) % n];
+      for (int k = 0; k < n; ++k)
+        if (walk[k] != u && walk[k] != v) room = std::min(room, distance_to_segment(at(k), at(e), at(e + 1)));
+    }
+  }
   double d = share * room / std::max(half_sine, 1e-300);
   d = std::min(d, std::min(l1, l2) / 3);
   return {p.x + ux * d, p.y + uy * d};
@@ -120,17 +129,21 @@ bool quadrangulate_by_ring(const Walk& walk, WorkMesh& work) {
   if (n < 4 || n % 2 != 0 || n > kMaxNodes) return false;
   const std::size_t nodes = work.size(), quads = work.quads.size();
   auto at = [&](int k) -> const Point& { return work.pts[walk[((k % n) + n) % n]]; };
-  // First placements of the inner nodes (a share of the room at each node).
-  std::vector<std::vector<Point>> starts;
-  for (const double share : {0.3, 0.45, 0.1}) {
-    std::vector<Point> inner(n);
-    bool inside = true;
-    for (int i = 0; i < n && inside; ++i) {
-      inner[i] = inner_point(walk, work, i, share);
-      inside = std::isfinite(inner[i].x) && std::isfinite(inner[i].y) && in_wedge(at(i - 1), at(i), at(i + 1), inner[i]);
+  // First placements of the inner nodes (a share of the room at each node,
+  // with the clearance of its two edges in the room if `by_edges`).
+  auto first_placements = [&](bool by_edges) {
+    std::vector<std::vector<Point>> starts;
+    for (const double share : {0.3, 0.45, 0.1}) {
+      std::vector<Point> inner(n);
+      bool inside = true;
+      for (int i = 0; i < n && inside; ++i) {
+        inner[i] = inner_point(walk, work, i, share, by_edges);
+        inside = std::isfinite(inner[i].x) && std::isfinite(inner[i].y) && in_wedge(at(i - 1), at(i), at(i + 1), inner[i]);
+      }
+      if (inside) starts.push_back(std::move(inner));
     }
-    if (inside) starts.push_back(std::move(inner));
-  }
+    return starts;
+  };
   // The ring, the inner quads, then the new nodes moved until every corner
   // holds. The rounded shoelace area is not required: quads this thin are
   // mostly below its rounding error (check_mesh is exact and decides).
@@ -146,16 +159,25 @@ bool quadrangulate_by_ring(const Walk& walk, WorkMesh& work) {
     return ok;
   };
   // Inner topologies: the best-shaped quadrangulation of the inner loop as
-  // first placed (for every start), then fans from a few apices.
-  for (const auto& inner : starts)
-    if (attempt(inner, best_soft_quads(inner))) return true;
-  for (const auto& inner : starts)
-    for (int a = 0; a < std::min(n, kFanApices); ++a) {
-      const int apex = a * n / std::min(n, kFanApices);
-      std::vector<std::array<int, 4>> fan;
-      for (int k = 1; k + 2 < n; k += 2) fan.push_back({apex, (apex + k) % n, (apex + k + 1) % n, (apex + k + 2) % n});
-      if (attempt(inner, fan)) return true;
-    }
+  // first placed (for every start), then fans from a few apices. The starts
+  // by the room at the node first; then (only where those all failed, so
+  // nothing that meshed before changes) the starts that also keep within the
+  // clearance of the node's edges: at a very sharp corner the first ones lie
+  // deep along the wedge, e.g. in a pocket past the end of a channel's far
+  // wall, and the ring quad on the corner's long edge then crosses that wall,
+  // which moving one node at a time does not undo (touching_holes 713).
+  for (const bool by_edges : {false, true}) {
+    const auto starts = first_placements(by_edges);
+    for (const auto& inner : starts)
+      if (attempt(inner, best_soft_quads(inner))) return true;
+    for (const auto& inner : starts)
+      for (int a = 0; a < std::min(n, kFanApices); ++a) {
+        const int apex = a * n / std::min(n, kFanApices);
+        std::vector<std::array<int, 4>> fan;
+        for (int k = 1; k + 2 < n; k += 2) fan.push_back({apex, (apex + k) % n, (apex + k + 1) % n, (apex + k + 2) % n});
+        if (attempt(inner, fan)) return true;
+      }
+  }
   return false;
 }
 
