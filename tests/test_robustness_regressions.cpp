@@ -109,6 +109,20 @@ TEST(Regression, TouchingHolesChannelByRingOfQuads) {
   expect_valid_mesh("touching_holes_2954_ring.poly");
 }
 
+// Seed 713: a channel 1,780 ulps high whose single long top edge has corners
+// of 2e-3 and 4e-3 rad at its ends, where the loop dips into pockets past the
+// ends of the far wall. The ring nodes of those corners, placed along the
+// bisector by the room at the node divided by the sine of half the corner,
+// lay in the pockets, so the ring quad on the top edge crossed the far wall;
+// starts kept within the clearance of each node's two edges mesh it. Seeds
+// 1316 (38 nodes, an L-shaped channel) and 3864 (26 nodes, offset 1.25e5)
+// needed the same starts.
+TEST(Regression, TouchingHolesRingWithinEdgeClearance) {
+  expect_valid_mesh("touching_holes_713_ring_clearance.poly");
+  expect_valid_mesh("touching_holes_1316_ring_clearance.poly");
+  expect_valid_mesh("touching_holes_3864_ring_clearance.poly");
+}
+
 // A needle spike from the side of a unit square whose base is 2 ulps wide:
 // only one quad can hold its tip, and that quad's fourth corner must lie in
 // the spike's cone beyond the base, inside the square (cut_off_spike).
