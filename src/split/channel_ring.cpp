@@ -166,10 +166,16 @@ bool quadrangulate_by_ring(const Walk& walk, WorkMesh& work) {
   // deep along the wedge, e.g. in a pocket past the end of a channel's far
   // wall, and the ring quad on the corner's long edge then crosses that wall,
   // which moving one node at a time does not undo (touching_holes 713).
-  for (const bool by_edges : {false, true}) {
-    const auto starts = first_placements(by_edges);
+  // The best-shaped topologies of both kinds of start come before any fan:
+  // fans are many attempts each, and where the room-based starts fail the
+  // edge-clearance ones often hold at once (touching_holes 1316: 1.23 ->
+  // 0.60 CPU s for the CLI, 713: 0.23 -> 0.14; 2429, won by a fan, 0.35 ->
+  // 0.48).
+  const std::array<std::vector<std::vector<Point>>, 2> start_sets{first_placements(false), first_placements(true)};
+  for (const auto& starts : start_sets)
     for (const auto& inner : starts)
       if (attempt(inner, best_soft_quads(inner))) return true;
+  for (const auto& starts : start_sets) {
     for (const auto& inner : starts)
       for (int a = 0; a < std::min(n, kFanApices); ++a) {
         const int apex = a * n / std::min(n, kFanApices);
