@@ -27,15 +27,16 @@ int quads_at(const WorkMesh& w, NodeId v) {
 }
 
 // The hexagon b, p, x, y, q, r (counter-clockwise) cut by p-q: the input
-// vertex b (170 degrees) is a corner of (b, p, q, r) only. y lies on the
-// boundary but is no input vertex, so the diagonal b-y may be made.
+// vertex b (170 degrees) is a corner of (b, p, q, r) only. y and q lie on the
+// rim of this piece but are no input vertices (in a whole mesh they would be
+// inner nodes), so p-q is no leader edge and the diagonal b-y may be made.
 WorkMesh hexagon(Point y_at) {
   WorkMesh w;
   const NodeId b = w.add_node({0.0, 0.0}, 1.0, true, 2);
   const NodeId p = w.add_node({1.0, 0.09}, 1.0, true, 2);
   const NodeId x = w.add_node({1.2, 1.2}, 1.0, true, 2);
   const NodeId y = w.add_node(y_at, 1.0, false, 2);
-  const NodeId q = w.add_node({-1.2, 1.2}, 1.0, true, 2);
+  const NodeId q = w.add_node({-1.2, 1.2}, 1.0, false, 2);
   const NodeId r = w.add_node({-1.0, 0.09}, 1.0, true, 2);
   w.quads = {{b, p, q, r}, {p, x, y, q}};
   w.clearance = 1e-6;
@@ -83,6 +84,18 @@ TEST(BoundaryFan, NoCandidateNoChange) {
   const std::vector<Quad> quads = w.quads;
   const BoundaryFanStats s = boundary_fans(w);
   EXPECT_EQ(s.candidates, 0u);
+  EXPECT_EQ(w.quads, quads);
+}
+
+// An edge between two input nodes may be a leader's (stress leaders seed
+// 2004 lost one): never rotated, whatever it would gain.
+TEST(BoundaryFanGuard, EdgeBetweenTwoInputNodesStays) {
+  WorkMesh w = hexagon({0.0, 1.6});
+  w.fixed[4] = 1;  // q: p-q now joins two input nodes
+  const std::vector<Quad> quads = w.quads;
+  const BoundaryFanStats s = boundary_fans(w);
+  EXPECT_EQ(s.candidates, 1u);
+  EXPECT_EQ(s.moves, 0u);
   EXPECT_EQ(w.quads, quads);
 }
 

@@ -252,3 +252,14 @@ TEST(Regression, StressThinChannel599MeshesQuickly) {
 }
 
 }  // namespace
+
+// Stress leaders seed 2004: a boundary-fan rotation (cleanup/boundary_fan.*)
+// removed an edge between two input nodes that was a leader's, and the
+// invariant check then refused the mesh; such an edge is never rotated now.
+TEST(Regression, BoundaryFanKeepsLeaderEdges) {
+  const quadsplit::Domain domain = quadsplit::read_poly(kData + "/regressions/leaders_2004_fan_keeps_leader.poly");
+  ASSERT_EQ(domain.leaders.size(), 1u);
+  const quadsplit::QuadMesh mesh = quadsplit::mesh(domain);  // threw "leader edge not a mesh edge"
+  EXPECT_TRUE(quadsplit::check_mesh(mesh, domain).ok());
+  EXPECT_GT(mesh.quads.size(), 50u);
+}
