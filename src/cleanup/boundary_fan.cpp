@@ -72,15 +72,9 @@ class Fans {
       const Judged before = judge();
       if (before.worst < 0.0) return false;
 
-      std::array<std::int32_t, 6> ext{};
-      ext[0] = t_.twin[static_cast<std::size_t>(4 * q1 + ((k1 + 1) & 3))];
-      ext[1] = t_.twin[static_cast<std::size_t>(4 * q1 + ((k1 + 2) & 3))];
-      ext[2] = t_.twin[static_cast<std::size_t>(4 * q1 + ((k1 + 3) & 3))];
-      ext[3] = t_.twin[static_cast<std::size_t>(4 * q2 + ((k2 + 1) & 3))];
-      ext[4] = t_.twin[static_cast<std::size_t>(4 * q2 + ((k2 + 2) & 3))];
-      ext[5] = t_.twin[static_cast<std::size_t>(4 * q2 + ((k2 + 3) & 3))];
+      const std::array<std::int32_t, 6> ext = t_.pair_outer_twins(h);
       const std::size_t mark = t_.mark();
-      write_hexagon(q1, q2, H, ext, s);
+      t_.write_hexagon(q1, q2, H, ext, s);
       t_.set_valence(a, t_.valence[a] - 1);
       t_.set_valence(bb, t_.valence[bb] - 1);
       t_.set_valence(x, t_.valence[x] + 1);
@@ -168,27 +162,6 @@ class Fans {
       j.below += sj < kSineLimit ? 1 : 0;
     }
     return j;
-  }
-  // As Cleanup::write_hexagon (cleanup/topological_cleanup.cpp): qa = H[s..s+3], qb = H[s+3..s+6].
-  void write_hexagon(std::int32_t qa, std::int32_t qb, const std::array<NodeId, 6>& H,
-                     const std::array<std::int32_t, 6>& ext, int s) {
-    for (int i = 0; i < 4; ++i) {
-      t_.set_corner(qa, i, H[(s + i) % 6]);
-      t_.set_corner(qb, i, H[(s + 3 + i) % 6]);
-    }
-    for (int i = 0; i < 3; ++i) {
-      const std::int32_t ea = ext[(s + i) % 6], eb = ext[(s + 3 + i) % 6];
-      t_.set_twin(4 * qa + i, ea);
-      if (ea >= 0) t_.set_twin(ea, 4 * qa + i);
-      t_.set_twin(4 * qb + i, eb);
-      if (eb >= 0) t_.set_twin(eb, 4 * qb + i);
-    }
-    t_.set_twin(4 * qa + 3, 4 * qb + 3);
-    t_.set_twin(4 * qb + 3, 4 * qa + 3);
-    for (int i = 0; i < 4; ++i) {
-      t_.set_node_corner(H[(s + i) % 6], 4 * qa + i);
-      if (i > 0) t_.set_node_corner(H[(s + 3 + i) % 6], 4 * qb + i);
-    }
   }
 };
 

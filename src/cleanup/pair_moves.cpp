@@ -137,35 +137,9 @@ class PairMoves {
     if (t_.work.fixed[r.x] && t_.work.fixed[r.y]) return false;
     return !has_edge_any(r.x, r.y);
   }
-  // Rewrites the two quads with the new diagonal (as write_hexagon in topological_cleanup.cpp).
+  // Rewrites the two quads with the new diagonal (QuadTopology::write_hexagon).
   void apply(const Rotation& r) {
-    const int k1 = r.h & 3, k2 = t_.twin[r.h] & 3;
-    std::array<std::int32_t, 6> ext{};
-    ext[0] = t_.twin[4 * r.q1 + ((k1 + 1) & 3)];
-    ext[1] = t_.twin[4 * r.q1 + ((k1 + 2) & 3)];
-    ext[2] = t_.twin[4 * r.q1 + ((k1 + 3) & 3)];
-    ext[3] = t_.twin[4 * r.q2 + ((k2 + 1) & 3)];
-    ext[4] = t_.twin[4 * r.q2 + ((k2 + 2) & 3)];
-    ext[5] = t_.twin[4 * r.q2 + ((k2 + 3) & 3)];
-    const int s = r.s;
-    const std::int32_t qa = r.q1, qb = r.q2;
-    for (int i = 0; i < 4; ++i) {
-      t_.set_corner(qa, i, r.H[(s + i) % 6]);
-      t_.set_corner(qb, i, r.H[(s + 3 + i) % 6]);
-    }
-    for (int i = 0; i < 3; ++i) {
-      const std::int32_t ea = ext[(s + i) % 6], eb = ext[(s + 3 + i) % 6];
-      t_.set_twin(4 * qa + i, ea);
-      if (ea >= 0) t_.set_twin(ea, 4 * qa + i);
-      t_.set_twin(4 * qb + i, eb);
-      if (eb >= 0) t_.set_twin(eb, 4 * qb + i);
-    }
-    t_.set_twin(4 * qa + 3, 4 * qb + 3);
-    t_.set_twin(4 * qb + 3, 4 * qa + 3);
-    for (int i = 0; i < 4; ++i) {
-      t_.set_node_corner(r.H[(s + i) % 6], 4 * qa + i);
-      if (i > 0) t_.set_node_corner(r.H[(s + 3 + i) % 6], 4 * qb + i);
-    }
+    t_.write_hexagon(r.q1, r.q2, r.H, t_.pair_outer_twins(r.h), r.s);
     t_.set_valence(r.a, t_.valence[r.a] - 1);
     t_.set_valence(r.b, t_.valence[r.b] - 1);
     t_.set_valence(r.x, t_.valence[r.x] + 1);

@@ -140,6 +140,37 @@ void QuadTopology::set_node_corner(NodeId v, std::int32_t h) {
   corner[v] = h;
 }
 
+std::array<std::int32_t, 6> QuadTopology::pair_outer_twins(std::int32_t h) const {
+  const std::int32_t tw = twin[static_cast<std::size_t>(h)];
+  std::array<std::int32_t, 6> ext{};
+  for (int i = 0; i < 3; ++i) {
+    ext[i] = twin[static_cast<std::size_t>((h & ~3) | ((h + 1 + i) & 3))];
+    ext[3 + i] = twin[static_cast<std::size_t>((tw & ~3) | ((tw + 1 + i) & 3))];
+  }
+  return ext;
+}
+
+void QuadTopology::write_hexagon(std::int32_t qa, std::int32_t qb, const std::array<NodeId, 6>& H,
+                                 const std::array<std::int32_t, 6>& ext, int s) {
+  for (int i = 0; i < 4; ++i) {
+    set_corner(qa, i, H[(s + i) % 6]);
+    set_corner(qb, i, H[(s + 3 + i) % 6]);
+  }
+  for (int i = 0; i < 3; ++i) {
+    const std::int32_t ea = ext[(s + i) % 6], eb = ext[(s + 3 + i) % 6];
+    set_twin(4 * qa + i, ea);
+    if (ea >= 0) set_twin(ea, 4 * qa + i);
+    set_twin(4 * qb + i, eb);
+    if (eb >= 0) set_twin(eb, 4 * qb + i);
+  }
+  set_twin(4 * qa + 3, 4 * qb + 3);
+  set_twin(4 * qb + 3, 4 * qa + 3);
+  for (int i = 0; i < 4; ++i) {
+    set_node_corner(H[(s + i) % 6], 4 * qa + i);
+    if (i > 0) set_node_corner(H[(s + 3 + i) % 6], 4 * qb + i);
+  }
+}
+
 void QuadTopology::undo_to(std::size_t m) {
   while (log_.size() > m) {
     const Entry e = log_.back();

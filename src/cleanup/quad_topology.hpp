@@ -3,6 +3,7 @@
 // the topological clean-up edits locally and rolls back when a move does
 // not pay off.
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -47,6 +48,16 @@ class QuadTopology {
   void set_point(NodeId v, const Point& p);
   void set_valence(NodeId v, std::int32_t val);
   void set_node_corner(NodeId v, std::int32_t h);
+  /// For the interior half-edge h (in quad h >> 2, its twin's quad the other):
+  /// the twins of the pair's other six sides, in hexagon order from the side
+  /// after h (what write_hexagon takes as ext for the pair's hexagon).
+  std::array<std::int32_t, 6> pair_outer_twins(std::int32_t h) const;
+  /// Rewrites quads qa, qb as the hexagon H cut by its diagonal H[s]-H[s+3]:
+  /// qa = H[s..s+3], qb = H[s+3..s+6], side 3 of each being the diagonal;
+  /// ext[i] is the twin of the hexagon side H[i]->H[i+1] outside the pair.
+  /// Logged like the setters; valences are the caller's.
+  void write_hexagon(std::int32_t qa, std::int32_t qb, const std::array<NodeId, 6>& H,
+                     const std::array<std::int32_t, 6>& ext, int s);
 
   std::size_t mark() const { return log_.size(); }
   void undo_to(std::size_t mark);

@@ -291,30 +291,6 @@ class Cleanup {
     around_.push_back(qb);
     return worst_around();
   }
-  // Rewrites quads qa, qb as the hexagon H cut by its diagonal H[s]-H[s+3]:
-  // qa = H[s..s+3], qb = H[s+3..s+6], side 3 of each being the diagonal;
-  // ext[i] is the twin of the hexagon side H[i]->H[i+1] outside the pair.
-  // Valences are the caller's.
-  void write_hexagon(std::int32_t qa, std::int32_t qb, const std::array<NodeId, 6>& H,
-                     const std::array<std::int32_t, 6>& ext, int s) {
-    for (int i = 0; i < 4; ++i) {
-      t_.set_corner(qa, i, H[(s + i) % 6]);
-      t_.set_corner(qb, i, H[(s + 3 + i) % 6]);
-    }
-    for (int i = 0; i < 3; ++i) {
-      const std::int32_t ea = ext[(s + i) % 6], eb = ext[(s + 3 + i) % 6];
-      t_.set_twin(4 * qa + i, ea);
-      if (ea >= 0) t_.set_twin(ea, 4 * qa + i);
-      t_.set_twin(4 * qb + i, eb);
-      if (eb >= 0) t_.set_twin(eb, 4 * qb + i);
-    }
-    t_.set_twin(4 * qa + 3, 4 * qb + 3);
-    t_.set_twin(4 * qb + 3, 4 * qa + 3);
-    for (int i = 0; i < 4; ++i) {
-      t_.set_node_corner(H[(s + i) % 6], 4 * qa + i);
-      if (i > 0) t_.set_node_corner(H[(s + 3 + i) % 6], 4 * qb + i);
-    }
-  }
 
   bool has_edge(NodeId x, NodeId y) {
     if (!t_.star(x, star2_)) return true;
@@ -476,7 +452,7 @@ class Cleanup {
       }
       const std::size_t mark = t_.mark();
       const std::int32_t qa = qs[0], qb = qs[1];
-      write_hexagon(qa, qb, H, ext, s);
+      t_.write_hexagon(qa, qb, H, ext, s);
       t_.set_dead(qs[2]);
       for (int i = 0; i < 6; ++i) {
         const bool on_diag = i == s || i == s + 3;
@@ -563,7 +539,7 @@ class Cleanup {
     SwapPlan plan;
     if (!plan_swap(h, plan)) return false;
     const std::int32_t q1 = plan.q1, q2 = plan.q2;
-    const int k1 = plan.k1, k2 = plan.k2;
+    const int k1 = plan.k1;
     const Quad &Q1 = plan.Q1, &Q2 = plan.Q2;
     const NodeId a = plan.a, b = plan.b;
     const std::array<NodeId, 6>& H = plan.H;
@@ -578,13 +554,7 @@ class Cleanup {
       here = std::min(quality(Q1), quality(Q2));
       if (!(here < kRescueBelow)) return false;
     }
-    std::array<std::int32_t, 6> ext{};
-    ext[0] = t_.twin[4 * q1 + (k1 + 1) % 4];  // b->c
-    ext[1] = t_.twin[4 * q1 + (k1 + 2) % 4];  // c->d
-    ext[2] = t_.twin[4 * q1 + (k1 + 3) % 4];  // d->a
-    ext[3] = t_.twin[4 * q2 + (k2 + 1) % 4];  // a->e
-    ext[4] = t_.twin[4 * q2 + (k2 + 2) % 4];  // e->f
-    ext[5] = t_.twin[4 * q2 + (k2 + 3) % 4];  // f->b
+    const std::array<std::int32_t, 6> ext = t_.pair_outer_twins(4 * q1 + k1);  // b->c, c->d, d->a, a->e, e->f, f->b
     std::array<NodeId, 6> hex_free{};
     int nfree = 0;
     for (NodeId v : H)
@@ -610,7 +580,7 @@ class Cleanup {
         if (before < 0.0) return false;
       }
       const std::size_t mark = t_.mark();
-      write_hexagon(q1, q2, H, ext, s);  // the new diagonal H[s]-H[s+3]
+      t_.write_hexagon(q1, q2, H, ext, s);  // the new diagonal H[s]-H[s+3]
       t_.set_valence(a, t_.valence[a] - 1);
       t_.set_valence(b, t_.valence[b] - 1);
       t_.set_valence(x, t_.valence[x] + 1);

@@ -55,6 +55,16 @@ struct WorkMesh {
     return static_cast<NodeId>(pts.size() - 1);
   }
   std::size_t size() const { return pts.size(); }
+  /// Drops the nodes from `node_count` and the quads from `quad_count` on:
+  /// undoes an attempt that only appended.
+  void roll_back(std::size_t node_count, std::size_t quad_count) {
+    pts.resize(node_count);
+    spacing.resize(node_count);
+    fixed.resize(node_count);
+    ideal_valence.resize(node_count);
+    valence.resize(node_count);
+    quads.resize(quad_count);
+  }
 };
 
 }  // namespace quadsplit::detail

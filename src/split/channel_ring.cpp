@@ -15,15 +15,6 @@ namespace {
 constexpr int kMaxNodes = 64;
 constexpr int kFanApices = 6;  // fans tried per placement, from apices spread round the loop
 
-void roll_back(WorkMesh& work, std::size_t nodes, std::size_t quads) {
-  work.pts.resize(nodes);
-  work.spacing.resize(nodes);
-  work.fixed.resize(nodes);
-  work.ideal_valence.resize(nodes);
-  work.valence.resize(nodes);
-  work.quads.resize(quads);
-}
-
 // A point inside the wedge of the walk at occurrence i, on the bisector, at a
 // distance from both edge lines of `share` times the distance from the node
 // to the nearest walk edge not at it (and at most a third of the way along
@@ -155,7 +146,7 @@ bool quadrangulate_by_ring(const Walk& walk, WorkMesh& work) {
     for (const auto& q : topology) work.quads.push_back({c[q[0]], c[q[1]], c[q[2]], c[q[3]]});
     bool ok = place_free_nodes(work, nodes, quads, false);
     for (int i = 0; i < n && ok; ++i) ok = in_wedge(at(i - 1), at(i), at(i + 1), work.pts[c[i]]);
-    if (!ok) roll_back(work, nodes, quads);
+    if (!ok) work.roll_back(nodes, quads);
     return ok;
   };
   // Inner topologies: the best-shaped quadrangulation of the inner loop as

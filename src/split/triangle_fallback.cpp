@@ -176,11 +176,7 @@ bool collar_split(WorkMesh& work, QuadTest test, NodeId a, NodeId b, NodeId c, N
     if (emit(work, test, {Quad{a, b, ib, ia}, Quad{b, c, ic, ib}, Quad{c, m, im, ic}, Quad{m, a, ia, im},
                     Quad{ia, ib, ic, im}}))
       return true;
-    work.pts.resize(mark_nodes);
-    work.spacing.resize(mark_nodes);
-    work.fixed.resize(mark_nodes);
-    work.ideal_valence.resize(mark_nodes);
-    work.valence.resize(mark_nodes);
+    work.roll_back(mark_nodes, work.quads.size());
   }
   return false;
 }
@@ -358,19 +354,6 @@ class FattestTriangulation {
   std::vector<int> apex_;
 };
 
-void roll_back(WorkMesh& work, std::size_t nodes, std::size_t quads) {
-  work.pts.resize(nodes);
-  work.spacing.resize(nodes);
-  work.fixed.resize(nodes);
-  work.ideal_valence.resize(nodes);
-  work.valence.resize(nodes);
-  work.quads.resize(quads);
-}
-
-}  // namespace
-
-namespace {
-
 // The best 6-node pattern (six_node.hpp) with no clearance required.
 bool six_node_patch(const Walk& walk, WorkMesh& work) {
   std::array<Point, 6> p;
@@ -403,12 +386,12 @@ bool quadrangulate_walk(const Walk& walk, WorkMesh& work, int cuts_left, int& at
     tris.clear();  // the first pass's ear triangles must not leak into the second
     if (EarClipper(walk, work).run(tris, diagonals) && triangles_to_quads(tris, diagonals, work, need_clearance ? QuadTest::clear : QuadTest::convex))
       return true;
-    roll_back(work, nodes, quads);
+    work.roll_back(nodes, quads);
     if (walk.size() > 64) continue;
     for (int v = 0; v < static_cast<int>(walk.size()); ++v) {
       if (fan_from(walk, work, v, tris, diagonals) && triangles_to_quads(tris, diagonals, work, need_clearance ? QuadTest::clear : QuadTest::convex))
         return true;
-      roll_back(work, nodes, quads);
+      work.roll_back(nodes, quads);
     }
   }
   // Last resort for small loops: the triangulation with the fattest flattest triangle.
@@ -416,7 +399,7 @@ bool quadrangulate_walk(const Walk& walk, WorkMesh& work, int cuts_left, int& at
     for (const bool need_clearance : {true, false}) {
       if (FattestTriangulation(walk, work).run(tris, diagonals) && triangles_to_quads(tris, diagonals, work, need_clearance ? QuadTest::clear : QuadTest::convex))
         return true;
-      roll_back(work, nodes, quads);
+      work.roll_back(nodes, quads);
     }
   // Then the 6-node patterns without the sliver clearance (the split stage
   // tried them with it), and quads from the loop's own nodes.
@@ -437,7 +420,7 @@ bool quadrangulate_walk(const Walk& walk, WorkMesh& work, int cuts_left, int& at
         if (quadrangulate_walk(left, work, cuts_left - 1, attempts) &&
             quadrangulate_walk(right, work, cuts_left - 1, attempts))
           return true;
-        roll_back(work, nodes, quads);
+        work.roll_back(nodes, quads);
       }
   }
   return false;
@@ -461,7 +444,7 @@ bool quadrangulate_with_free_nodes(const Walk& walk, WorkMesh& work) {
       if (built && triangles_to_quads(tris, diagonals, work, QuadTest::none) &&
           place_free_nodes(work, nodes, quads, shoelace))
         return true;
-      roll_back(work, nodes, quads);
+      work.roll_back(nodes, quads);
       return false;
     };
     if (n <= 64 && attempt(FattestTriangulation(walk, work, true).run(tris, diagonals))) return true;
@@ -525,7 +508,7 @@ bool cut_off_spike(const Walk& walk, WorkMesh& work, int depth) {
         if (quadrangulate_walk(rest, work, kCutLevels, attempts) || quadrangulate_with_free_nodes(rest, work) ||
             cut_off_spike(rest, work, depth + 1))
           return true;
-        roll_back(work, nodes, quads);
+        work.roll_back(nodes, quads);
         break;  // the next reach
       }
     }
