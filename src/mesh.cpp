@@ -12,11 +12,13 @@
 #include <cstdio>
 #include <string>
 
+#include "check/float_judge.hpp"
 #include "cleanup/best_of_stages.hpp"
 #include "domain/prepare_domain.hpp"
 #include "domain/quad_estimate.hpp"
 #include "quadsplit/check.hpp"
 #include "quadsplit/errors.hpp"
+#include "quadsplit/quality.hpp"
 #include "smooth/quality_stages.hpp"
 #include "smooth/parallel_ranges.hpp"
 #include "split/recursive_split.hpp"
@@ -122,6 +124,28 @@ QuadMesh to_quad_mesh(const detail::WorkMesh& work, const detail::PreparedDomain
 }
 
 
+// The last stage that moves nodes: where a float64 checker working on the
+// raw coordinates (e.g. numpy's shoelace near 10^6) would reject a valid
+// quad, or call a node hanging within its tolerance, free nodes are nudged
+// (check/float_judge.hpp). Undone if the exact check would then fail (it
+// should not: every move keeps the quads around the node strictly convex).
+void add_float_judge_stage(QuadMesh& out, const Domain& domain) {
+  const auto t = Clock::now();
+  detail::FloatJudgeCounts judged = detail::float_judge_repair(out);
+  if (!judged.moved.empty() && !check_mesh(out, domain).ok()) {
+    for (const auto& [v, p] : judged.moved) out.nodes[static_cast<std::size_t>(v)] = p;
+    judged.moves = 0;
+  }
+  double sj = judged.min_sj;
+  if (!out.stages.empty()) {
+    sj = out.stages.back().min_sj_after;
+  } else if (sj < 0.0) {
+    sj = out.quads.empty() ? 0.0 : 1.0;
+    for (std::size_t q = 0; q < out.quads.size(); ++q) sj = std::min(sj, scaled_jacobian(quad_points(out, q)));
+  }
+  out.stages.push_back({"float-judge", judged.moves, sj, sj, seconds_since(t)});
+}
+
 // Refuses, before any splitting, a domain that would need more quads than
 // allowed; returns the estimate.
 double check_quad_estimate(const detail::PreparedDomain& prep, const detail::WorkMesh& work, const MeshOptions& o) {
@@ -167,6 +191,7 @@ QuadMesh mesh_scaled(const Domain& domain, const MeshOptions& options) {
   QuadMesh out = to_quad_mesh(work, prep, domain, options.threads);
   out.stages = std::move(stages);
   out.times.mesh = mesh_s;
+  add_float_judge_stage(out, domain);
   out.times.smooth = smooth_s + seconds_since(t3);
   const CheckReport report = check_mesh(out, domain);
   if (!report.ok()) {

@@ -60,3 +60,13 @@ quadsplit_test(test_robustness_regressions test_robustness_regressions.cpp suppo
 add_test(NAME cli_determinism COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_determinism.py
          $<TARGET_FILE:quadsplit_cli> ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR}/data/e2e)
 add_subdirectory(stress)
+# The float judge (src/check/float_judge.*) against numpy: its replica bit for
+# bit, and offset-1e6 meshes whose raw coordinates pass numpy's quad tests.
+add_executable(float_judge_values float_judge/float_judge_values.cpp)
+target_link_libraries(float_judge_values PRIVATE quadsplit quadsplit_warnings)
+target_include_directories(float_judge_values PRIVATE ${PROJECT_SOURCE_DIR}/src)
+add_test(NAME float_judge_numpy_values COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/float_judge/check_float_judge.py
+         values $<TARGET_FILE:float_judge_values>)
+add_test(NAME float_judge_numpy_mesh COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/float_judge/check_float_judge.py
+         mesh $<TARGET_FILE:quadsplit_cli>)
+quadsplit_test(test_float_judge test_float_judge.cpp)

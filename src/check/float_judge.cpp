@@ -1,0 +1,501 @@
+// qmcheck's float64 tests replicated, and the repair that makes a mesh pass
+// them (see float_judge.hpp). Compiled with -ffp-contract=off (src/check/CMakeLists.txt).
+
+#include "check/float_judge.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "geometry/convex_quad.hpp"
+#include "quadsplit/quality.hpp"
+
+namespace quadsplit::detail {
+namespace {
+
+constexpr double kTolDup = 1e-12;   // qmcheck TOL_DUP, relative to the bounding-box diagonal
+constexpr double kTolGeom = 1e-9;   // qmcheck TOL_GEOM
+constexpr double kClearMargin = 4;  // a quad is "clear" if every corner is this many tolerances from the rest
+constexpr int kMaxUlps = 48;        // nudges of up to this many ulps per coordinate
+constexpr std::size_t kNudgeCount = 160;  // nudges tried per node
+constexpr int kPasses = 6;          // sweeps over the failing quads
+
+std::array<Point, 4> corners(const QuadMesh& m, std::size_t q) {
+  const auto& c = m.quads[q];
+  return {m.nodes[static_cast<std::size_t>(c[0])], m.nodes[static_cast<std::size_t>(c[1])],
+          m.nodes[static_cast<std::size_t>(c[2])], m.nodes[static_cast<std::size_t>(c[3])]};
+}
+
+/// numpy: diag = hypot(*(pts.max(0) - pts.min(0))), 1 if 0.
+double checker_diagonal(const QuadMesh& m) {
+  if (m.nodes.empty()) return 1.0;
+  double x0 = m.nodes[0].x, x1 = x0, y0 = m.nodes[0].y, y1 = y0;
+  for (const Point& p : m.nodes) {
+    x0 = std::min(x0, p.x);
+    x1 = std::max(x1, p.x);
+    y0 = std::min(y0, p.y);
+    y1 = std::max(y1, p.y);
+  }
+  const double d = std::hypot(x1 - x0, y1 - y0);
+  return d == 0.0 ? 1.0 : d;
+}
+
+/// Nodes on a boundary or leader edge: input nodes, never moved.
+std::vector<bool> fixed_nodes(const QuadMesh& m) {
+  std::vector<bool> fixed(m.nodes.size(), false);
+  for (const auto* edges : {&m.boundary_edges, &m.leader_edges})
+    for (const TaggedEdge& e : *edges) {
+      fixed[static_cast<std::size_t>(e.a)] = true;
+      fixed[static_cast<std::size_t>(e.b)] = true;
+    }
+  return fixed;
+}
+
+/// Quads around each node (CSR).
+struct NodeQuads {
+  std::vector<std::int32_t> start, quads;
+  explicit NodeQuads(const QuadMesh& m) : start(m.nodes.size() + 1, 0) {
+    for (const auto& q : m.quads)
+      for (std::int32_t v : q) ++start[static_cast<std::size_t>(v) + 1];
+    for (std::size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
+    quads.resize(static_cast<std::size_t>(start.back()));
+    std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t q = 0; q < m.quads.size(); ++q)
+      for (std::int32_t v : m.quads[q]) quads[static_cast<std::size_t>(fill[static_cast<std::size_t>(v)]++)] = static_cast<std::int32_t>(q);
+  }
+  template <class F>
+  void each(std::int32_t v, F&& f) const {
+    for (std::int32_t k = start[static_cast<std::size_t>(v)]; k < start[static_cast<std::size_t>(v) + 1]; ++k)
+      f(static_cast<std::size_t>(quads[static_cast<std::size_t>(k)]));
+  }
+};
+
+// ---- tolerance tests (hanging and duplicate nodes) --------------------------
+
+/// Smallest squared distance, within quad q, between corner i and the parts of
+/// the quad that do not contain it (the other corners, the two far edges),
+/// and between the other corners and the edges at corner i.
+double corner_clearance_sq(const std::array<Point, 4>& p, int i) {
+  const Point& a = p[static_cast<std::size_t>(i)];
+  const Point& n = p[static_cast<std::size_t>((i + 1) % 4)];
+  const Point& o = p[static_cast<std::size_t>((i + 2) % 4)];
+  const Point& r = p[static_cast<std::size_t>((i + 3) % 4)];
+  auto d2 = [](const Point& u, const Point& v) { return (u.x - v.x) * (u.x - v.x) + (u.y - v.y) * (u.y - v.y); };
+  return std::min({d2(a, n), d2(a, o), d2(a, r), distance_to_segment_sq(a, n, o), distance_to_segment_sq(a, o, r),
+                   distance_to_segment_sq(o, a, n), distance_to_segment_sq(r, a, n), distance_to_segment_sq(o, r, a),
+                   distance_to_segment_sq(n, r, a)});
+}
+
+/// True if every corner of the quad is clear of the rest by kClearMargin * tol:
+/// then none of its nodes can be within tol of another cell's edge or node
+/// through this quad (a node within tol of an edge reaches it through the quad
+/// it starts in, crossing that quad's boundary within tol).
+bool quad_clear(const std::array<Point, 4>& p, double clear_sq) {
+  for (int i = 0; i < 4; ++i)
+    if (!(corner_clearance_sq(p, i) > clear_sq)) return false;
+  return true;
+}
+
+/// A uniform grid of points (for the checker's near-edge and duplicate searches).
+class PointGrid {
+ public:
+  PointGrid(const std::vector<Point>& pts, const std::vector<std::int32_t>& ids) {
+    x0_ = y0_ = std::numeric_limits<double>::infinity();
+    double x1 = -x0_, y1 = -y0_;
+    for (std::int32_t i : ids) {
+      const Point& p = pts[static_cast<std::size_t>(i)];
+      x0_ = std::min(x0_, p.x);
+      x1 = std::max(x1, p.x);
+      y0_ = std::min(y0_, p.y);
+      y1 = std::max(y1, p.y);
+    }
+    if (ids.empty()) x0_ = y0_ = x1 = y1 = 0.0;
+    const double w = x1 - x0_, h = y1 - y0_, n = static_cast<double>(std::max<std::size_t>(ids.size(), 1));
+    cell_ = std::max(std::sqrt(w * h / n), std::max(w, h) / n);
+    if (!(cell_ > 0.0)) cell_ = 1.0;
+    nx_ = static_cast<long>(w / cell_) + 1;
+    ny_ = static_cast<long>(h / cell_) + 1;
+    start_.assign(static_cast<std::size_t>(nx_ * ny_) + 1, 0);
+    std::vector<std::size_t> cell(ids.size());
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      const Point& p = pts[static_cast<std::size_t>(ids[k])];
+      cell[k] = static_cast<std::size_t>(row(p.y) * nx_ + col(p.x));
+      ++start_[cell[k] + 1];
+    }
+    for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+    items_.resize(ids.size());
+    std::vector<std::size_t> fill(start_.begin(), start_.end() - 1);
+    for (std::size_t k = 0; k < ids.size(); ++k) items_[fill[cell[k]]++] = ids[k];
+  }
+  /// Calls f(id) for the points in the cells overlapping [x0, x1] x [y0, y1].
+  template <class F>
+  void box(double bx0, double by0, double bx1, double by1, F&& f) const {
+    for (long r = row(by0); r <= row(by1); ++r)
+      for (long c = col(bx0); c <= col(bx1); ++c) {
+        const auto cell = static_cast<std::size_t>(r * nx_ + c);
+        for (std::size_t k = start_[cell]; k < start_[cell + 1]; ++k) f(items_[k]);
+      }
+  }
+
+ private:
+  long col(double x) const { return clamp((x - x0_) / cell_, nx_); }
+  long row(double y) const { return clamp((y - y0_) / cell_, ny_); }
+  static long clamp(double t, long n) {
+    return static_cast<long>(std::clamp(std::floor(t), 0.0, static_cast<double>(n - 1)));
+  }
+  double x0_, y0_, cell_ = 1.0;
+  long nx_ = 1, ny_ = 1;
+  std::vector<std::size_t> start_;
+  std::vector<std::int32_t> items_;
+};
+
+/// qmcheck's points_on_segments test of point P against segment A-B
+/// (interior only), in numpy's operation order.
+bool checker_on_segment(const Point& P, const Point& A, const Point& B, double tol) {
+  const double d0 = B.x - A.x, d1 = B.y - A.y;
+  const double w0 = P.x - A.x, w1 = P.y - A.y;
+  const double L2 = d0 * d0 + d1 * d1;
+  const double Ls = std::sqrt(L2);
+  const double t = (w0 * d0 + w1 * d1) / L2;
+  const double dist = std::fabs(d0 * w1 - d1 * w0) / Ls;
+  const double tt = tol / (Ls > 0 ? Ls : 1.0);
+  return dist <= tol && t > tt && t < 1 - tt;
+}
+
+/// The nodes the checker calls hanging (on the interior of an edge they do not
+/// end, within tol) or duplicate (within the duplicate tolerance of another).
+/// Only nodes of `suspect` quads (the quads that are not clear) can be: the
+/// short path from such a node to its edge or twin starts in a quad of the
+/// node and leaves it within the tolerance. Those nodes are tested against
+/// every mesh edge near them, in the checker's arithmetic. Sorted.
+std::vector<std::int32_t> near_nodes(const QuadMesh& m, const std::vector<std::size_t>& suspect, double diag) {
+  const double tol = kTolGeom * diag, dup = kTolDup * diag;
+  std::vector<std::int32_t> ids;
+  for (std::size_t q : suspect)
+    for (std::int32_t v : m.quads[q]) ids.push_back(v);
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  const PointGrid grid(m.nodes, ids);
+  double bx0 = std::numeric_limits<double>::infinity(), by0 = bx0, bx1 = -bx0, by1 = -bx0;
+  for (std::int32_t v : ids) {
+    const Point& p = m.nodes[static_cast<std::size_t>(v)];
+    bx0 = std::min(bx0, p.x);
+    bx1 = std::max(bx1, p.x);
+    by0 = std::min(by0, p.y);
+    by1 = std::max(by1, p.y);
+  }
+  std::vector<std::int32_t> out;
+  for (const auto& quad : m.quads)
+    for (int k = 0; k < 4; ++k) {
+      // Every quad side (an inner edge twice; the output is deduplicated).
+      const std::int32_t a = std::min(quad[static_cast<std::size_t>(k)], quad[static_cast<std::size_t>((k + 1) % 4)]);
+      const std::int32_t b = std::max(quad[static_cast<std::size_t>(k)], quad[static_cast<std::size_t>((k + 1) % 4)]);
+      const Point& A = m.nodes[static_cast<std::size_t>(a)];
+      const Point& B = m.nodes[static_cast<std::size_t>(b)];
+      const double x0 = std::min(A.x, B.x) - 2 * tol, x1 = std::max(A.x, B.x) + 2 * tol;
+      const double y0 = std::min(A.y, B.y) - 2 * tol, y1 = std::max(A.y, B.y) + 2 * tol;
+      if (x1 < bx0 || x0 > bx1 || y1 < by0 || y0 > by1) continue;
+      grid.box(x0, y0, x1, y1, [&](std::int32_t p) {
+        if (p != a && p != b && checker_on_segment(m.nodes[static_cast<std::size_t>(p)], A, B, tol)) out.push_back(p);
+      });
+    }
+  for (std::int32_t v : ids) {
+    const Point& P = m.nodes[static_cast<std::size_t>(v)];
+    grid.box(P.x - 2 * dup, P.y - 2 * dup, P.x + 2 * dup, P.y + 2 * dup, [&](std::int32_t u) {
+      const Point& U = m.nodes[static_cast<std::size_t>(u)];
+      const double dx = U.x - P.x, dy = U.y - P.y;
+      if (u != v && dx * dx + dy * dy <= 1.0001 * dup * dup) out.push_back(v);
+    });
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+// ---- the repair ---------------------------------------------------------------
+
+/// x moved by k units in the last place (k > 0: up).
+double step_ulps(double x, int k) {
+  if (x != 0.0 && std::isfinite(x)) {
+    // Same sign: the bit pattern counts ulps away from zero.
+    std::int64_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    bits += x > 0 ? k : -k;
+    double y;
+    std::memcpy(&y, &bits, sizeof y);
+    if (std::isfinite(y) && (y > 0) == (x > 0) && y != 0.0) return y;
+  }
+  const double dir = k > 0 ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < std::abs(k); ++i) x = std::nextafter(x, dir);
+  return x;
+}
+
+/// The nudges, in ulps of x and y: the 24 nearest first, then a fixed
+/// pseudo-random spread over +-kMaxUlps. A step of one ulp in x changes the
+/// product x * y by y * ulp(x), which near 10^6 is 0.95 of the product's own
+/// ulp: the rounding of the product then moves by only 0.05 ulp per step, so
+/// the search needs steps of tens of ulps to meet a different rounding.
+std::vector<std::array<int, 2>> nudges() {
+  std::vector<std::array<int, 2>> out;
+  for (int r = 1; r <= 2; ++r)
+    for (int i = -r; i <= r; ++i)
+      for (int j = -r; j <= r; ++j)
+        if (std::max(std::abs(i), std::abs(j)) == r) out.push_back({i, j});
+  std::uint32_t s = 12345;
+  auto next = [&s]() {
+    s = s * 1664525u + 1013904223u;
+    return static_cast<int>((s >> 8) % (2 * kMaxUlps + 1)) - kMaxUlps;
+  };
+  while (out.size() < kNudgeCount) out.push_back({next(), next()});
+  return out;
+}
+
+class Repair {
+ public:
+  Repair(QuadMesh& m, double sj_floor) : m_(m), around_(m), fixed_(fixed_nodes(m)), sj_floor_(sj_floor) {}
+
+  /// How the quads around a node fare: failing count, then the sum of the
+  /// failing quads' negated float areas (how far they are from passing).
+  struct Score {
+    int bad = 0;
+    double deficit = 0.0;
+    bool better_than(const Score& o) const { return bad < o.bad || (bad == o.bad && deficit < o.deficit); }
+  };
+
+  /// The score of the quads around v, or nullopt if one is not strictly
+  /// convex (exact) or its scaled Jacobian fell below the floor (and below
+  /// what it was).
+  std::optional<Score> score_around(std::int32_t v, const std::vector<double>& sj_before) const {
+    Score score;
+    bool invalid = false;
+    std::size_t k = 0;
+    around_.each(v, [&](std::size_t q) {
+      if (invalid) return;
+      const auto p = corners(m_, q);
+      if (!strictly_convex(p[0], p[1], p[2], p[3]) || scaled_jacobian(p) < std::min(sj_floor_, sj_before[k])) {
+        invalid = true;
+        return;
+      }
+      ++k;
+      if (!float_quad_ok(p)) {
+        ++score.bad;
+        score.deficit -= float_quad_area(p);
+      }
+    });
+    if (invalid) return std::nullopt;
+    return score;
+  }
+
+  std::vector<double> sj_around(std::int32_t v) const {
+    std::vector<double> out;
+    around_.each(v, [&](std::size_t q) { out.push_back(scaled_jacobian(corners(m_, q))); });
+    return out;
+  }
+
+  /// Tries the nudges of free node v; keeps the one that leaves fewest failing
+  /// quads around v (the first such), if fewer than now. Returns true if moved.
+  bool nudge(std::int32_t v) {
+    if (fixed_[static_cast<std::size_t>(v)]) return false;
+    Point& p = m_.nodes[static_cast<std::size_t>(v)];
+    const Point start = p;
+    const std::vector<double> sj0 = sj_around(v);
+    const std::optional<Score> now = score_around(v, sj0);
+    if (!now || now->bad == 0) return false;
+    Score best = *now;
+    Point best_at = start;
+    for (const auto& d : kNudges) {
+      p = {step_ulps(start.x, d[0]), step_ulps(start.y, d[1])};
+      const std::optional<Score> s = score_around(v, sj0);
+      if (s && s->better_than(best)) {
+        best = *s;
+        best_at = p;
+        if (best.bad == 0) break;
+      }
+    }
+    p = best_at;
+    if (best_at.x == start.x && best_at.y == start.y) return false;
+    record(v, start);
+    return true;
+  }
+
+  /// Moves free node v (that the checker calls hanging or duplicate) toward
+  /// the mean of its neighbours, by the largest of a few fractions that keeps
+  /// its quads strictly convex, passing the float tests and clear of v.
+  bool push_clear(std::int32_t v, double clear_sq) {
+    if (fixed_[static_cast<std::size_t>(v)]) return false;
+    Point& p = m_.nodes[static_cast<std::size_t>(v)];
+    const Point start = p;
+    double sx = 0, sy = 0;
+    int n = 0;
+    around_.each(v, [&](std::size_t q) {
+      const auto& c = m_.quads[q];
+      for (int k = 0; k < 4; ++k)
+        if (c[static_cast<std::size_t>(k)] == v) {
+          for (int o : {1, 3}) {
+            const Point& u = m_.nodes[static_cast<std::size_t>(c[static_cast<std::size_t>((k + o) % 4)])];
+            sx += u.x;
+            sy += u.y;
+            ++n;
+          }
+        }
+    });
+    if (n == 0) return false;
+    const Point c{sx / n, sy / n};
+    const std::vector<double> sj0 = sj_around(v);
+    for (double s = 0.5; s >= 1.0 / 64; s *= 0.5) {
+      p = {start.x + s * (c.x - start.x), start.y + s * (c.y - start.y)};
+      const std::optional<Score> sc = score_around(v, sj0);
+      if (!sc || sc->bad != 0) continue;
+      bool clear = true;
+      around_.each(v, [&](std::size_t q) {
+        const auto pts = corners(m_, q);
+        for (int k = 0; k < 4; ++k)
+          if (m_.quads[q][static_cast<std::size_t>(k)] == v && !(corner_clearance_sq(pts, k) > clear_sq)) clear = false;
+      });
+      if (clear) {
+        record(v, start);
+        return true;
+      }
+    }
+    p = start;
+    return false;
+  }
+
+  /// The first position of every node moved, in the order of their first move.
+  std::vector<std::pair<std::int32_t, Point>> moved;
+
+ private:
+  void record(std::int32_t v, const Point& was) {
+    if (touched_.empty()) touched_.assign(m_.nodes.size(), false);
+    if (touched_[static_cast<std::size_t>(v)]) return;
+    touched_[static_cast<std::size_t>(v)] = true;
+    moved.emplace_back(v, was);
+  }
+  std::vector<bool> touched_;
+  QuadMesh& m_;
+  NodeQuads around_;
+  std::vector<bool> fixed_;
+  double sj_floor_;
+  const std::vector<std::array<int, 2>> kNudges = nudges();
+};
+
+std::vector<std::size_t> failing_quads(const QuadMesh& m) {
+  std::vector<std::size_t> bad;
+  for (std::size_t q = 0; q < m.quads.size(); ++q)
+    if (!float_quad_ok(corners(m, q))) bad.push_back(q);
+  return bad;
+}
+
+std::vector<std::size_t> unclear_quads(const QuadMesh& m, double clear_sq) {
+  std::vector<std::size_t> out;
+  for (std::size_t q = 0; q < m.quads.size(); ++q)
+    if (!quad_clear(corners(m, q), clear_sq)) out.push_back(q);
+  return out;
+}
+
+}  // namespace
+
+double float_quad_area(const std::array<Point, 4>& p) {
+  double t[4];
+  for (int i = 0; i < 4; ++i) {
+    const Point& a = p[static_cast<std::size_t>(i)];
+    const Point& b = p[static_cast<std::size_t>((i + 1) % 4)];
+    const double xy = a.x * b.y;  // x * roll(y, -1)
+    const double yx = b.x * a.y;  // roll(x, -1) * y
+    t[i] = xy - yx;
+  }
+  const double sum = ((t[0] + t[1]) + t[2]) + t[3];
+  return 0.5 * sum;
+}
+
+double float_corner_sj(const std::array<Point, 4>& p, int i) {
+  const Point& c = p[static_cast<std::size_t>(i)];
+  const Point& next = p[static_cast<std::size_t>((i + 1) % 4)];
+  const Point& prev = p[static_cast<std::size_t>((i + 3) % 4)];
+  const double e1x = next.x - c.x, e1y = next.y - c.y;
+  const double e2x = prev.x - c.x, e2y = prev.y - c.y;
+  const double a = e1x * e2y;
+  const double b = e1y * e2x;
+  const double cr = a - b;
+  const double l1 = std::hypot(e1x, e1y);
+  const double l2 = std::hypot(e2x, e2y);
+  const double l = l1 * l2;
+  const double sj = cr / l;
+  return std::isfinite(sj) ? sj : -1.0;
+}
+
+bool float_quad_ok(const std::array<Point, 4>& p) {
+  if (!(float_quad_area(p) > 0.0)) return false;
+  for (int i = 0; i < 4; ++i) {
+    const Point& c = p[static_cast<std::size_t>(i)];
+    const Point& next = p[static_cast<std::size_t>((i + 1) % 4)];
+    const Point& prev = p[static_cast<std::size_t>((i + 3) % 4)];
+    const double e1x = next.x - c.x, e1y = next.y - c.y;
+    const double e2x = prev.x - c.x, e2y = prev.y - c.y;
+    const double a = e1x * e2y;
+    const double b = e1y * e2x;
+    const double cr = a - b;
+    if (!(cr > 0.0)) return false;
+    // Fast path: then hypot(e1) * hypot(e2) is positive, finite and at most
+    // `bound`, so cr / it is positive without evaluating the hypots.
+    const double bound = (std::fabs(e1x) + std::fabs(e1y)) * (std::fabs(e2x) + std::fabs(e2y));
+    if (cr > 1e-280 && bound < 1e300 && cr > 1e-300 * bound) continue;
+    if (!(float_corner_sj(p, i) > 0.0)) return false;
+  }
+  return true;
+}
+
+FloatJudgeCounts float_judge_count(const QuadMesh& m) {
+  FloatJudgeCounts c;
+  c.bad_quads_before = c.bad_quads_after = failing_quads(m).size();
+  const double diag = checker_diagonal(m);
+  const double clear = kClearMargin * kTolGeom * diag;
+  const std::vector<std::size_t> suspect = unclear_quads(m, clear * clear);
+  c.near_before = c.near_after = suspect.empty() ? 0 : near_nodes(m, suspect, diag).size();
+  return c;
+}
+
+FloatJudgeCounts float_judge_repair(QuadMesh& m) {
+  FloatJudgeCounts c;
+  std::vector<std::size_t> bad = failing_quads(m);
+  c.bad_quads_before = bad.size();
+  const double diag = checker_diagonal(m);
+  const double clear = kClearMargin * kTolGeom * diag;
+  std::vector<std::size_t> suspect = unclear_quads(m, clear * clear);
+  std::vector<std::int32_t> near = suspect.empty() ? std::vector<std::int32_t>{} : near_nodes(m, suspect, diag);
+  c.near_before = near.size();
+  if (bad.empty() && near.empty()) return c;
+
+  double sj_floor = std::numeric_limits<double>::infinity();
+  for (std::size_t q = 0; q < m.quads.size(); ++q) sj_floor = std::min(sj_floor, scaled_jacobian(corners(m, q)));
+  Repair repair(m, std::max(sj_floor, 0.0));
+  for (std::int32_t v : near) c.moves += repair.push_clear(v, clear * clear);
+  for (int pass = 0; pass < kPasses && !bad.empty(); ++pass) {
+    bool moved = false;
+    for (std::size_t q : bad) {
+      for (int k = 0; k < 4 && !float_quad_ok(corners(m, q)); ++k) {
+        if (repair.nudge(m.quads[q][static_cast<std::size_t>(k)])) {
+          ++c.moves;
+          moved = true;
+        }
+      }
+    }
+    std::vector<std::size_t> still;
+    for (std::size_t q : bad)
+      if (!float_quad_ok(corners(m, q))) still.push_back(q);
+    bad = std::move(still);
+    if (!moved) break;
+  }
+  c.moved = std::move(repair.moved);
+  c.min_sj = sj_floor;
+  c.bad_quads_after = failing_quads(m).size();
+  suspect = unclear_quads(m, clear * clear);
+  c.near_after = suspect.empty() ? 0 : near_nodes(m, suspect, diag).size();
+  return c;
+}
+
+}  // namespace quadsplit::detail
