@@ -11,11 +11,13 @@ Each domain is written as a Triangle .poly file to DIR/cases, meshed with
 boundary edge count, touching segments) must be refused with exit 2 and a
 message; every other one must give exit 0 and a PASS.
 
-Offset domains (coordinates near 10^6) are judged on a copy of mesh and domain
-shifted back by the offset: the shift is exact in binary floating point, and
-qmcheck's shoelace areas, taken on raw coordinates, cannot resolve quads of
-area below about 10^-3 at 10^6 (they report non-positive areas for valid
-quads).
+Offset domains (coordinates near 10^6) are judged on their raw coordinates,
+as a user's checker will judge them: qmcheck's shoelace areas in float64 round
+the products x*y ~ 10^12 to 1.2e-4, so valid quads of area ~1e-4 can come out
+non-positive; the mesher's float-judge stage (src/check/float_judge.*) nudges
+free nodes until they do not, where the free nodes allow. A second line gives
+the verdict on a copy of mesh and domain shifted back by the offset (exact in
+binary floating point): the mesh's validity without the checker's rounding.
 
 A developer tool, not part of ctest: ../shared is not in users' clones.
 """
@@ -130,6 +132,22 @@ def domains():
     yield "spiral_channel", [spiral(3, 0.02, 600)], [], (0, 0), True
     yield "channel_aspect_1e4", [rect(0, 0, 1, 1e-4, 1000, 1)], [], (0, 0), True
     yield "thin_v_notch", [[(0, 0), (1, 0), (1, 1), (0.501, 1), (0.5, 0.5), (0.5, 1), (0.25, 1), (0, 1)]], [], (0, 0), True
+    # Session 7: families whose raw float64 judgement hits qmcheck's tolerances.
+    g = 1e-9
+    yield "holes_gap_1e-9_aligned", [rect(0, 0, 1, 1, 8, 8), cw(rect(0.2, 0.3, 0.5 - g / 2, 0.7, 3, 4)),
+                                     cw(rect(0.5 + g / 2, 0.3, 0.8, 0.7, 3, 4))], [(0.3, 0.5), (0.7, 0.5)], (0, 0), True
+    yield "holes_gap_1e-9_staggered", [rect(0, 0, 1, 1, 8, 8), cw(rect(0.2, 0.3, 0.5 - g / 2, 0.7, 3, 4)),
+                                       cw(rect(0.5 + g / 2, 0.35, 0.8, 0.75, 3, 4))], [(0.3, 0.5), (0.7, 0.5)], (0, 0), True
+    yield "circles_gap_1e-9", [rect(-2, -2, 2, 2, 16, 16), cw(circle(-0.5 - 2e-9, 0, 0.5, 48)),
+                               cw(circle(0.5 + 2e-9, 0, 0.5, 40))], [(-0.5, 0), (0.5, 0)], (0, 0), True
+    yield "coastline_3000_offset_1e6", [random_star(3000, 0.05, 11)], [], (1e6, 1e6), True
+    yield "coastline_1000_offset_1e6", [random_star(1000, 0.2, 12)], [], (-1e6, 2e6), True
+    w = 1e-6
+    yield "slit_1e-6_offset_1e6", [[(0, 0), (1, 0), (1, 1), (0.5 + w / 2, 1), (0.5 + w / 2, 0.3), (0.5 - w / 2, 0.3),
+                                    (0.5 - w / 2, 1), (0, 1)]], [], (1e6, 1e6), True
+    yield "channel_1e-4_offset_1e6", [rect(0, 0, 1, 1e-4, 1000, 1)], [], (1e6, -1e6), True
+    yield "koch_level4_scale_1e8_offset", [[(x * 1e8, y * 1e8) for x, y in koch(4)]], [], (1e6, 1e6), True
+    yield "comb_30_scale_1e8_offset_1e14", [[(x * 1e8, y * 1e8) for x, y in comb(30, 4e-3, 0.5)]], [], (1e14, 1e14), True
     yield "invalid_odd_edges", [[(0, 0), (1, 0), (1, 1), (0.5, 1.2), (0, 1)]], [], (0, 0), False
     yield "invalid_touching", [[(0, 0), (1, 0), (1, 1), (0.5, 1), (0.5, 0.5), (0.501, 1), (0, 1), (0, 0.5)]], [], (0, 0), False
 
@@ -158,8 +176,18 @@ def shifted_copy(msh, poly, loops, holes, offset):
     out_msh = msh[:-4] + ".shifted.vtu"
     meshio.write(out_msh, meshio.Mesh(m.points, [c for c in m.cells if c.type == "quad"]))
     out_poly = poly[:-5] + ".shifted.poly"
-    write_poly(out_poly, loops, holes, (0.0, 0.0))
+    # The domain as written (x + offset, rounded), shifted back exactly like the mesh.
+    raw = [[(x + offset[0] - offset[0], y + offset[1] - offset[1]) for x, y in loop] for loop in loops]
+    write_poly(out_poly, raw, holes, (0.0, 0.0))
     return out_msh, out_poly
+
+
+def judge(msh, poly):
+    """(passed, summary line and failures) of qmcheck on mesh and domain as they are."""
+    check = subprocess.run([sys.executable, QMCHECK, msh, "--poly", poly, "--require-ccw"], capture_output=True,
+                           text=True)
+    lines = check.stdout.strip().splitlines() or ["(no output)"]
+    return check.returncode == 0, lines[0] + "".join(f"\n{'':28s} {m.strip()}" for m in lines[1:] if "FAIL:" in m)
 
 
 def main():
@@ -193,11 +221,10 @@ def main():
         elif rc != 0:
             ok, verdict = False, f"FAILED (exit {rc}) {' '.join(said)}"
         else:
-            judged_msh, judged_poly = (msh, poly) if offset == (0, 0) else shifted_copy(msh, poly, loops, holes, offset)
-            check = subprocess.run([sys.executable, QMCHECK, judged_msh, "--poly", judged_poly, "--require-ccw",
-                                    "--quiet"], capture_output=True, text=True)
-            summary = (check.stdout.strip().splitlines() or ["(no output)"])[-1]
-            ok, verdict = check.returncode == 0, summary
+            ok, verdict = judge(msh, poly)
+            if offset != (0, 0):
+                shifted_ok, shifted = judge(*shifted_copy(msh, poly, loops, holes, offset))
+                verdict += f"\n{'  (shifted back)':28s} {shifted}"
         failures += not ok
         print(f"{name:28s} {verdict}", flush=True)
     print(f"{failures} failed")

@@ -129,9 +129,11 @@ QuadMesh to_quad_mesh(const detail::WorkMesh& work, const detail::PreparedDomain
 // quad, or call a node hanging within its tolerance, free nodes are nudged
 // (check/float_judge.hpp). Undone if the exact check would then fail (it
 // should not: every move keeps the quads around the node strictly convex).
+// Listed in the stages only where a test failed before it.
 void add_float_judge_stage(QuadMesh& out, const Domain& domain) {
   const auto t = Clock::now();
   detail::FloatJudgeCounts judged = detail::float_judge_repair(out);
+  if (judged.bad_quads_before == 0 && judged.near_before == 0) return;  // listed only where it had work
   if (!judged.moved.empty() && !check_mesh(out, domain).ok()) {
     for (const auto& [v, p] : judged.moved) out.nodes[static_cast<std::size_t>(v)] = p;
     judged.moves = 0;

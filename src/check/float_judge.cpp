@@ -21,8 +21,8 @@ constexpr double kTolDup = 1e-12;   // qmcheck TOL_DUP, relative to the bounding
 constexpr double kTolGeom = 1e-9;   // qmcheck TOL_GEOM
 constexpr double kClearMargin = 4;  // a quad is "clear" if every corner is this many tolerances from the rest
 constexpr int kMaxUlps = 48;        // nudges of up to this many ulps per coordinate
-constexpr std::size_t kNudgeCount = 160;  // nudges tried per node
-constexpr int kPasses = 6;          // sweeps over the failing quads
+constexpr std::size_t kNudgeCount = 240;  // nudges tried per node
+constexpr int kPasses = 10;         // sweeps over the failing quads
 
 std::array<Point, 4> corners(const QuadMesh& m, std::size_t q) {
   const auto& c = m.quads[q];
@@ -172,7 +172,8 @@ bool checker_on_segment(const Point& P, const Point& A, const Point& B, double t
 /// short path from such a node to its edge or twin starts in a quad of the
 /// node and leaves it within the tolerance. Those nodes are tested against
 /// every mesh edge near them, in the checker's arithmetic. Sorted.
-std::vector<std::int32_t> near_nodes(const QuadMesh& m, const std::vector<std::size_t>& suspect, double diag) {
+std::vector<std::int32_t> near_nodes(const QuadMesh& m, const std::vector<std::size_t>& suspect, double diag,
+                                     std::vector<std::int32_t>* edge_ends = nullptr) {
   const double tol = kTolGeom * diag, dup = kTolDup * diag;
   std::vector<std::int32_t> ids;
   for (std::size_t q : suspect)
@@ -200,7 +201,10 @@ std::vector<std::int32_t> near_nodes(const QuadMesh& m, const std::vector<std::s
       const double y0 = std::min(A.y, B.y) - 2 * tol, y1 = std::max(A.y, B.y) + 2 * tol;
       if (x1 < bx0 || x0 > bx1 || y1 < by0 || y0 > by1) continue;
       grid.box(x0, y0, x1, y1, [&](std::int32_t p) {
-        if (p != a && p != b && checker_on_segment(m.nodes[static_cast<std::size_t>(p)], A, B, tol)) out.push_back(p);
+        if (p != a && p != b && checker_on_segment(m.nodes[static_cast<std::size_t>(p)], A, B, tol)) {
+          out.push_back(p);
+          if (edge_ends) edge_ends->insert(edge_ends->end(), {a, b});
+        }
       });
     }
   for (std::int32_t v : ids) {
@@ -322,19 +326,61 @@ class Repair {
     return true;
   }
 
-  /// Moves free node v (that the checker calls hanging or duplicate) toward
-  /// the mean of its neighbours, by the largest of a few fractions that keeps
-  /// its quads strictly convex, passing the float tests and clear of v.
-  bool push_clear(std::int32_t v, double clear_sq) {
-    if (fixed_[static_cast<std::size_t>(v)]) return false;
-    Point& p = m_.nodes[static_cast<std::size_t>(v)];
+  /// The checker's hanging and duplicate verdicts that involve node w, among
+  /// the quads within two rings of w: w on an edge there, a node there on an
+  /// edge at w, w within the duplicate tolerance of a node there.
+  int offending_around(std::int32_t w, double tol, double dup) const {
+    std::vector<std::size_t> ring;
+    around_.each(w, [&](std::size_t q) { ring.push_back(q); });
+    const std::size_t first = ring.size();
+    for (std::size_t i = 0; i < first; ++i)
+      for (std::int32_t u : m_.quads[ring[i]]) around_.each(u, [&](std::size_t q) { ring.push_back(q); });
+    std::sort(ring.begin(), ring.end());
+    ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+    std::vector<std::int32_t> nodes;
+    for (std::size_t q : ring)
+      for (std::int32_t u : m_.quads[q]) nodes.push_back(u);
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    const Point& W = m_.nodes[static_cast<std::size_t>(w)];
+    int count = 0;
+    for (std::size_t q : ring)
+      for (int k = 0; k < 4; ++k) {
+        const std::int32_t a = std::min(m_.quads[q][static_cast<std::size_t>(k)], m_.quads[q][static_cast<std::size_t>((k + 1) % 4)]);
+        const std::int32_t b = std::max(m_.quads[q][static_cast<std::size_t>(k)], m_.quads[q][static_cast<std::size_t>((k + 1) % 4)]);
+        const Point& A = m_.nodes[static_cast<std::size_t>(a)];
+        const Point& B = m_.nodes[static_cast<std::size_t>(b)];
+        if (a == w || b == w) {
+          for (std::int32_t u : nodes)
+            if (u != a && u != b && checker_on_segment(m_.nodes[static_cast<std::size_t>(u)], A, B, tol)) ++count;
+        } else if (checker_on_segment(W, A, B, tol)) {
+          ++count;
+        }
+      }
+    for (std::int32_t u : nodes) {
+      const Point& U = m_.nodes[static_cast<std::size_t>(u)];
+      const double dx = U.x - W.x, dy = U.y - W.y;
+      if (u != w && dx * dx + dy * dy <= 1.0001 * dup * dup) ++count;
+    }
+    return count;
+  }
+
+  /// Moves free node w (on a hanging or duplicate verdict) toward the mean
+  /// of its neighbours, by the largest of a few fractions that leaves fewer
+  /// such verdicts around w, its quads strictly convex and their float tests
+  /// no worse.
+  bool push_clear(std::int32_t w, double tol, double dup) {
+    if (fixed_[static_cast<std::size_t>(w)]) return false;
+    const int offending = offending_around(w, tol, dup);
+    if (offending == 0) return false;
+    Point& p = m_.nodes[static_cast<std::size_t>(w)];
     const Point start = p;
     double sx = 0, sy = 0;
     int n = 0;
-    around_.each(v, [&](std::size_t q) {
+    around_.each(w, [&](std::size_t q) {
       const auto& c = m_.quads[q];
       for (int k = 0; k < 4; ++k)
-        if (c[static_cast<std::size_t>(k)] == v) {
+        if (c[static_cast<std::size_t>(k)] == w) {
           for (int o : {1, 3}) {
             const Point& u = m_.nodes[static_cast<std::size_t>(c[static_cast<std::size_t>((k + o) % 4)])];
             sx += u.x;
@@ -345,19 +391,15 @@ class Repair {
     });
     if (n == 0) return false;
     const Point c{sx / n, sy / n};
-    const std::vector<double> sj0 = sj_around(v);
-    for (double s = 0.5; s >= 1.0 / 64; s *= 0.5) {
+    const std::vector<double> sj0 = sj_around(w);
+    const std::optional<Score> now = score_around(w, sj0);
+    if (!now) return false;
+    for (double s = 0.5; s >= 1.0 / 1024; s *= 0.5) {
       p = {start.x + s * (c.x - start.x), start.y + s * (c.y - start.y)};
-      const std::optional<Score> sc = score_around(v, sj0);
-      if (!sc || sc->bad != 0) continue;
-      bool clear = true;
-      around_.each(v, [&](std::size_t q) {
-        const auto pts = corners(m_, q);
-        for (int k = 0; k < 4; ++k)
-          if (m_.quads[q][static_cast<std::size_t>(k)] == v && !(corner_clearance_sq(pts, k) > clear_sq)) clear = false;
-      });
-      if (clear) {
-        record(v, start);
+      const std::optional<Score> sc = score_around(w, sj0);
+      if (!sc || now->better_than(*sc)) continue;
+      if (offending_around(w, tol, dup) < offending) {
+        record(w, start);
         return true;
       }
     }
@@ -466,14 +508,21 @@ FloatJudgeCounts float_judge_repair(QuadMesh& m) {
   const double diag = checker_diagonal(m);
   const double clear = kClearMargin * kTolGeom * diag;
   std::vector<std::size_t> suspect = unclear_quads(m, clear * clear);
-  std::vector<std::int32_t> near = suspect.empty() ? std::vector<std::int32_t>{} : near_nodes(m, suspect, diag);
+  std::vector<std::int32_t> ends;
+  std::vector<std::int32_t> near = suspect.empty() ? std::vector<std::int32_t>{} : near_nodes(m, suspect, diag, &ends);
   c.near_before = near.size();
   if (bad.empty() && near.empty()) return c;
 
   double sj_floor = std::numeric_limits<double>::infinity();
   for (std::size_t q = 0; q < m.quads.size(); ++q) sj_floor = std::min(sj_floor, scaled_jacobian(corners(m, q)));
   Repair repair(m, std::max(sj_floor, 0.0));
-  for (std::int32_t v : near) c.moves += repair.push_clear(v, clear * clear);
+  // The nodes on the verdicts first, then the free ends of the edges they lie on.
+  std::sort(ends.begin(), ends.end());
+  ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::int32_t v : near) c.moves += repair.push_clear(v, kTolGeom * diag, kTolDup * diag);
+    for (std::int32_t v : ends) c.moves += repair.push_clear(v, kTolGeom * diag, kTolDup * diag);
+  }
   for (int pass = 0; pass < kPasses && !bad.empty(); ++pass) {
     bool moved = false;
     for (std::size_t q : bad) {
