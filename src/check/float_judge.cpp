@@ -76,27 +76,33 @@ struct NodeQuads {
 
 // ---- tolerance tests (hanging and duplicate nodes) --------------------------
 
-/// Smallest squared distance, within quad q, between corner i and the parts of
-/// the quad that do not contain it (the other corners, the two far edges),
-/// and between the other corners and the edges at corner i.
-double corner_clearance_sq(const std::array<Point, 4>& p, int i) {
-  const Point& a = p[static_cast<std::size_t>(i)];
-  const Point& n = p[static_cast<std::size_t>((i + 1) % 4)];
-  const Point& o = p[static_cast<std::size_t>((i + 2) % 4)];
-  const Point& r = p[static_cast<std::size_t>((i + 3) % 4)];
-  auto d2 = [](const Point& u, const Point& v) { return (u.x - v.x) * (u.x - v.x) + (u.y - v.y) * (u.y - v.y); };
-  return std::min({d2(a, n), d2(a, o), d2(a, r), distance_to_segment_sq(a, n, o), distance_to_segment_sq(a, o, r),
-                   distance_to_segment_sq(o, a, n), distance_to_segment_sq(r, a, n), distance_to_segment_sq(o, r, a),
-                   distance_to_segment_sq(n, r, a)});
-}
-
-/// True if every corner of the quad is clear of the rest by kClearMargin * tol:
-/// then none of its nodes can be within tol of another cell's edge or node
-/// through this quad (a node within tol of an edge reaches it through the quad
-/// it starts in, crossing that quad's boundary within tol).
+/// True if every corner of the quad is farther than sqrt(clear_sq) from the
+/// lines of the two edges that do not end at it, and every side and diagonal
+/// is longer than that: then none of its nodes can be within that distance of
+/// another cell's edge or node through this quad (a node near an edge reaches
+/// it through the quad it starts in, leaving that quad near the node). The
+/// distance to a line is at most that to the segment; the four triangle
+/// areas (2A = cross of two sides) give all eight: d = 2A / |side|.
 bool quad_clear(const std::array<Point, 4>& p, double clear_sq) {
-  for (int i = 0; i < 4; ++i)
-    if (!(corner_clearance_sq(p, i) > clear_sq)) return false;
+  double len_sq[4], cross[4];
+  for (int i = 0; i < 4; ++i) {
+    const Point& a = p[static_cast<std::size_t>(i)];
+    const Point& b = p[static_cast<std::size_t>((i + 1) % 4)];
+    const Point& c = p[static_cast<std::size_t>((i + 2) % 4)];
+    const double ux = b.x - a.x, uy = b.y - a.y, vx = c.x - b.x, vy = c.y - b.y;
+    len_sq[i] = ux * ux + uy * uy;
+    cross[i] = ux * vy - uy * vx;  // twice the area of triangle (p_i, p_i+1, p_i+2)
+  }
+  const double d02x = p[2].x - p[0].x, d02y = p[2].y - p[0].y, d13x = p[3].x - p[1].x, d13y = p[3].y - p[1].y;
+  if (!(d02x * d02x + d02y * d02y > clear_sq) || !(d13x * d13x + d13y * d13y > clear_sq)) return false;
+  for (int i = 0; i < 4; ++i) {
+    // Side i (p_i -> p_i+1) against corner p_i+2 (triangle i) and corner
+    // p_i+3 (triangle i+3, that is (p_i+3, p_i, p_i+1)).
+    const double l = len_sq[i];
+    if (!(l > clear_sq)) return false;
+    const double a1 = cross[i], a2 = cross[(i + 3) % 4];
+    if (!(a1 * a1 > clear_sq * l) || !(a2 * a2 > clear_sq * l)) return false;
+  }
   return true;
 }
 
@@ -425,18 +431,16 @@ class Repair {
   const std::vector<std::array<int, 2>> kNudges = nudges();
 };
 
-std::vector<std::size_t> failing_quads(const QuadMesh& m) {
-  std::vector<std::size_t> bad;
-  for (std::size_t q = 0; q < m.quads.size(); ++q)
-    if (!float_quad_ok(corners(m, q))) bad.push_back(q);
-  return bad;
-}
-
-std::vector<std::size_t> unclear_quads(const QuadMesh& m, double clear_sq) {
-  std::vector<std::size_t> out;
-  for (std::size_t q = 0; q < m.quads.size(); ++q)
-    if (!quad_clear(corners(m, q), clear_sq)) out.push_back(q);
-  return out;
+/// One pass over the quads: those failing the float tests, and those not
+/// clear by sqrt(clear_sq) (the only ones that can hold a hanging or duplicate verdict).
+void scan(const QuadMesh& m, double clear_sq, std::vector<std::size_t>& bad, std::vector<std::size_t>& unclear) {
+  bad.clear();
+  unclear.clear();
+  for (std::size_t q = 0; q < m.quads.size(); ++q) {
+    const auto p = corners(m, q);
+    if (!float_quad_ok(p)) bad.push_back(q);
+    if (!quad_clear(p, clear_sq)) unclear.push_back(q);
+  }
 }
 
 }  // namespace
@@ -493,21 +497,22 @@ bool float_quad_ok(const std::array<Point, 4>& p) {
 
 FloatJudgeCounts float_judge_count(const QuadMesh& m) {
   FloatJudgeCounts c;
-  c.bad_quads_before = c.bad_quads_after = failing_quads(m).size();
   const double diag = checker_diagonal(m);
   const double clear = kClearMargin * kTolGeom * diag;
-  const std::vector<std::size_t> suspect = unclear_quads(m, clear * clear);
+  std::vector<std::size_t> bad, suspect;
+  scan(m, clear * clear, bad, suspect);
+  c.bad_quads_before = c.bad_quads_after = bad.size();
   c.near_before = c.near_after = suspect.empty() ? 0 : near_nodes(m, suspect, diag).size();
   return c;
 }
 
 FloatJudgeCounts float_judge_repair(QuadMesh& m) {
   FloatJudgeCounts c;
-  std::vector<std::size_t> bad = failing_quads(m);
-  c.bad_quads_before = bad.size();
   const double diag = checker_diagonal(m);
   const double clear = kClearMargin * kTolGeom * diag;
-  std::vector<std::size_t> suspect = unclear_quads(m, clear * clear);
+  std::vector<std::size_t> bad, suspect;
+  scan(m, clear * clear, bad, suspect);
+  c.bad_quads_before = bad.size();
   std::vector<std::int32_t> ends;
   std::vector<std::int32_t> near = suspect.empty() ? std::vector<std::int32_t>{} : near_nodes(m, suspect, diag, &ends);
   c.near_before = near.size();
@@ -519,9 +524,14 @@ FloatJudgeCounts float_judge_repair(QuadMesh& m) {
   // The nodes on the verdicts first, then the free ends of the edges they lie on.
   std::sort(ends.begin(), ends.end());
   ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
-  for (int pass = 0; pass < 2; ++pass) {
+  for (int pass = 0; pass < 2 && !near.empty(); ++pass) {
     for (std::int32_t v : near) c.moves += repair.push_clear(v, kTolGeom * diag, kTolDup * diag);
     for (std::int32_t v : ends) c.moves += repair.push_clear(v, kTolGeom * diag, kTolDup * diag);
+  }
+  if (c.moves > 0) {  // the pushes may have moved a quad's float verdict
+    bad.clear();
+    for (std::size_t q = 0; q < m.quads.size(); ++q)
+      if (!float_quad_ok(corners(m, q))) bad.push_back(q);
   }
   for (int pass = 0; pass < kPasses && !bad.empty(); ++pass) {
     bool moved = false;
@@ -541,8 +551,8 @@ FloatJudgeCounts float_judge_repair(QuadMesh& m) {
   }
   c.moved = std::move(repair.moved);
   c.min_sj = sj_floor;
-  c.bad_quads_after = failing_quads(m).size();
-  suspect = unclear_quads(m, clear * clear);
+  scan(m, clear * clear, bad, suspect);
+  c.bad_quads_after = bad.size();
   c.near_after = suspect.empty() ? 0 : near_nodes(m, suspect, diag).size();
   return c;
 }
