@@ -22,6 +22,9 @@ constexpr double kTolGeom = 1e-9;   // qmcheck TOL_GEOM
 constexpr double kClearMargin = 4;  // a quad is "clear" if every corner is this many tolerances from the rest
 constexpr int kMaxUlps = 48;        // nudges of up to this many ulps per coordinate
 constexpr std::size_t kNudgeCount = 240;  // nudges tried per node
+constexpr int kJointTrials = 400;  // joint nudges of a quad's free corners
+constexpr std::size_t kBudgetPerQuad = 200;  // quad evaluations the search may spend, per quad of the mesh
+constexpr std::size_t kBudgetBase = 200000;  // ... plus this many
 constexpr int kPasses = 10;         // sweeps over the failing quads
 
 std::array<Point, 4> corners(const QuadMesh& m, std::size_t q) {
@@ -266,7 +269,13 @@ std::vector<std::array<int, 2>> nudges() {
 
 class Repair {
  public:
-  Repair(QuadMesh& m, double sj_floor) : m_(m), around_(m), fixed_(fixed_nodes(m)), sj_floor_(sj_floor) {}
+  Repair(QuadMesh& m, double sj_floor)
+      : m_(m), around_(m), fixed_(fixed_nodes(m)), sj_floor_(sj_floor),
+        budget_(kBudgetPerQuad * m.quads.size() + kBudgetBase) {}
+
+  /// True once the search has evaluated its budget of quads (a bound
+  /// proportional to the mesh, counted, so the result is the same on every machine).
+  bool exhausted() const { return spent_ >= budget_; }
 
   /// How the quads around a node fare: failing count, then the sum of the
   /// failing quads' negated float areas (how far they are from passing).
@@ -279,8 +288,9 @@ class Repair {
   /// The score of the quads around v, or nullopt if one is not strictly
   /// convex (exact) or its scaled Jacobian fell below the floor (and below
   /// what it was).
-  std::optional<Score> score_around(std::int32_t v, const std::vector<double>& sj_before) const {
+  std::optional<Score> score_around(std::int32_t v, const std::vector<double>& sj_before) {
     Score score;
+    spent_ += sj_before.size();
     bool invalid = false;
     std::size_t k = 0;
     around_.each(v, [&](std::size_t q) {
@@ -318,6 +328,7 @@ class Repair {
     Score best = *now;
     Point best_at = start;
     for (const auto& d : kNudges) {
+      if (exhausted()) break;
       p = {step_ulps(start.x, d[0]), step_ulps(start.y, d[1])};
       const std::optional<Score> s = score_around(v, sj0);
       if (s && s->better_than(best)) {
@@ -330,6 +341,70 @@ class Repair {
     if (best_at.x == start.x && best_at.y == start.y) return false;
     record(v, start);
     return true;
+  }
+
+  /// Nudges the free corners of quad q together (a fixed pseudo-random
+  /// sequence of offsets up to +-kMaxUlps each): for a quad that no single
+  /// node's nudge repairs, because each node's best rounding spoils another
+  /// quad of its own. Keeps the best score over the quads around those nodes.
+  bool nudge_joint(std::size_t q) {
+    std::vector<std::int32_t> vs;
+    for (std::int32_t v : m_.quads[q])
+      if (!fixed_[static_cast<std::size_t>(v)]) vs.push_back(v);
+    if (vs.size() < 2) return false;
+    std::vector<std::size_t> qs;
+    for (std::int32_t v : vs) around_.each(v, [&](std::size_t r) { qs.push_back(r); });
+    std::sort(qs.begin(), qs.end());
+    qs.erase(std::unique(qs.begin(), qs.end()), qs.end());
+    std::vector<double> sj0;
+    for (std::size_t r : qs) sj0.push_back(scaled_jacobian(corners(m_, r)));
+    std::vector<Point> start, best_at;
+    for (std::int32_t v : vs) start.push_back(m_.nodes[static_cast<std::size_t>(v)]);
+    best_at = start;
+    const std::optional<Score> now = score_quads(qs, sj0);
+    if (!now || now->bad == 0) return false;
+    Score best = *now;
+    std::uint32_t s = 987654321u;
+    auto next = [&s]() {
+      s = s * 1664525u + 1013904223u;
+      return static_cast<int>((s >> 8) % (2 * kMaxUlps + 1)) - kMaxUlps;
+    };
+    for (int trial = 0; trial < kJointTrials && !exhausted(); ++trial) {
+      for (std::size_t i = 0; i < vs.size(); ++i) {
+        const int dx = next(), dy = next();
+        m_.nodes[static_cast<std::size_t>(vs[i])] = {step_ulps(start[i].x, dx), step_ulps(start[i].y, dy)};
+      }
+      const std::optional<Score> sc = score_quads(qs, sj0);
+      if (sc && sc->better_than(best)) {
+        best = *sc;
+        for (std::size_t i = 0; i < vs.size(); ++i) best_at[i] = m_.nodes[static_cast<std::size_t>(vs[i])];
+        if (best.bad == 0) break;
+      }
+    }
+    bool any = false;
+    for (std::size_t i = 0; i < vs.size(); ++i) {
+      m_.nodes[static_cast<std::size_t>(vs[i])] = best_at[i];
+      if (best_at[i].x != start[i].x || best_at[i].y != start[i].y) {
+        record(vs[i], start[i]);
+        any = true;
+      }
+    }
+    return any;
+  }
+
+  std::optional<Score> score_quads(const std::vector<std::size_t>& qs, const std::vector<double>& sj_before) {
+    Score score;
+    spent_ += qs.size();
+    for (std::size_t k = 0; k < qs.size(); ++k) {
+      const auto p = corners(m_, qs[k]);
+      if (!strictly_convex(p[0], p[1], p[2], p[3]) || scaled_jacobian(p) < std::min(sj_floor_, sj_before[k]))
+        return std::nullopt;
+      if (!float_quad_ok(p)) {
+        ++score.bad;
+        score.deficit -= float_quad_area(p);
+      }
+    }
+    return score;
   }
 
   /// The checker's hanging and duplicate verdicts that involve node w, among
@@ -428,6 +503,8 @@ class Repair {
   NodeQuads around_;
   std::vector<bool> fixed_;
   double sj_floor_;
+  std::size_t budget_ = 0;
+  std::size_t spent_ = 0;
   const std::vector<std::array<int, 2>> kNudges = nudges();
 };
 
@@ -548,6 +625,14 @@ FloatJudgeCounts float_judge_repair(QuadMesh& m) {
       if (!float_quad_ok(corners(m, q))) still.push_back(q);
     bad = std::move(still);
     if (!moved) break;
+  }
+  for (int pass = 0; pass < 2 && !bad.empty(); ++pass) {
+    for (std::size_t q : bad)
+      if (!float_quad_ok(corners(m, q))) c.moves += repair.nudge_joint(q);
+    std::vector<std::size_t> still;
+    for (std::size_t q : bad)
+      if (!float_quad_ok(corners(m, q))) still.push_back(q);
+    bad = std::move(still);
   }
   c.moved = std::move(repair.moved);
   c.min_sj = sj_floor;
