@@ -23,8 +23,8 @@ constexpr double kClearMargin = 4;  // a quad is "clear" if every corner is this
 constexpr int kMaxUlps = 48;        // nudges of up to this many ulps per coordinate
 constexpr std::size_t kNudgeCount = 240;  // nudges tried per node
 constexpr int kJointTrials = 400;  // joint nudges of a quad's free corners
-constexpr std::size_t kBudgetPerQuad = 200;  // quad evaluations the search may spend, per quad of the mesh
-constexpr std::size_t kBudgetBase = 200000;  // ... plus this many
+constexpr std::size_t kBudgetPerQuad = 10;  // quad evaluations the search may spend, per quad of the mesh
+constexpr std::size_t kBudgetBase = 4000000;  // ... plus this many (about 0.4 s)
 constexpr int kPasses = 10;         // sweeps over the failing quads
 
 std::array<Point, 4> corners(const QuadMesh& m, std::size_t q) {
@@ -319,7 +319,7 @@ class Repair {
   /// Tries the nudges of free node v; keeps the one that leaves fewest failing
   /// quads around v (the first such), if fewer than now. Returns true if moved.
   bool nudge(std::int32_t v) {
-    if (fixed_[static_cast<std::size_t>(v)]) return false;
+    if (fixed_[static_cast<std::size_t>(v)] || exhausted()) return false;
     Point& p = m_.nodes[static_cast<std::size_t>(v)];
     const Point start = p;
     const std::vector<double> sj0 = sj_around(v);
@@ -348,6 +348,7 @@ class Repair {
   /// node's nudge repairs, because each node's best rounding spoils another
   /// quad of its own. Keeps the best score over the quads around those nodes.
   bool nudge_joint(std::size_t q) {
+    if (exhausted()) return false;
     std::vector<std::int32_t> vs;
     for (std::int32_t v : m_.quads[q])
       if (!fixed_[static_cast<std::size_t>(v)]) vs.push_back(v);
@@ -610,9 +611,10 @@ FloatJudgeCounts float_judge_repair(QuadMesh& m) {
     for (std::size_t q = 0; q < m.quads.size(); ++q)
       if (!float_quad_ok(corners(m, q))) bad.push_back(q);
   }
-  for (int pass = 0; pass < kPasses && !bad.empty(); ++pass) {
+  for (int pass = 0; pass < kPasses && !bad.empty() && !repair.exhausted(); ++pass) {
     bool moved = false;
     for (std::size_t q : bad) {
+      if (repair.exhausted()) break;
       for (int k = 0; k < 4 && !float_quad_ok(corners(m, q)); ++k) {
         if (repair.nudge(m.quads[q][static_cast<std::size_t>(k)])) {
           ++c.moves;
@@ -626,9 +628,9 @@ FloatJudgeCounts float_judge_repair(QuadMesh& m) {
     bad = std::move(still);
     if (!moved) break;
   }
-  for (int pass = 0; pass < 2 && !bad.empty(); ++pass) {
+  for (int pass = 0; pass < 2 && !bad.empty() && !repair.exhausted(); ++pass) {
     for (std::size_t q : bad)
-      if (!float_quad_ok(corners(m, q))) c.moves += repair.nudge_joint(q);
+      if (!repair.exhausted() && !float_quad_ok(corners(m, q))) c.moves += repair.nudge_joint(q);
     std::vector<std::size_t> still;
     for (std::size_t q : bad)
       if (!float_quad_ok(corners(m, q))) still.push_back(q);
