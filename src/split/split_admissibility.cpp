@@ -12,6 +12,12 @@ constexpr double kPi = 3.14159265358979323846;
 // The local size of a node that a line passes is at most this many of the
 // line's node spacings (Admissibility::node_clearance).
 constexpr double kMaxLocalSpacings = 3.0;
+// Admissibility::grading: a passed node is refused only where the line's
+// spacing is above this many of its edge lengths (a line without nodes:
+// the second). Below, the rule would only move lines in meshes of nearly
+// uniform size.
+constexpr double kGradingRatio = 3.0;
+constexpr double kGradingRatioNoNodes = 5.0;
 
 double dist(const Point& u, const Point& v) { return std::hypot(u.x - v.x, u.y - v.y); }
 
@@ -47,7 +53,15 @@ bool split_line_admissible(std::span<const Point> p, std::span<const double> the
   if (!end_angles_ok(p, theta, a, pb, rule) || !end_angles_ok(p, theta, b, pa, rule)) return false;
   const double spacing = dist(pa, pb) / (m + 1);
   const double cap = kMaxLocalSpacings * spacing;
-  const double reach = std::max(rule.node_clearance, rule.strip_clearance) * cap;  // no threshold is larger
+  // Admissibility::grading: the line's spacing graded between its ends'
+  // sizes (their shorter loop edges), scaled to the m + 1 edges it gets.
+  auto end_size = [&](int e) { return std::min(dist(p[e], p[(e + 1) % n]), dist(p[e], p[(e + n - 1) % n])); };
+  const double ha = end_size(a), hb = end_size(b);
+  const double scale = ha + hb > 0.0 ? 2.0 * dist(pa, pb) / ((m + 1) * (ha + hb)) : 1.0;
+  const double ratio = m == 0 ? kGradingRatioNoNodes : kGradingRatio;
+  const double lx = pb.x - pa.x, ly = pb.y - pa.y, l2 = lx * lx + ly * ly;
+  double reach = std::max(rule.node_clearance, rule.strip_clearance) * cap;  // no threshold is larger
+  if (rule.grading > 0.0) reach = std::max(reach, std::max(ha, hb) * scale / rule.grading);  // h - e < grading d
   const double x0 = std::min(pa.x, pb.x) - reach, x1 = std::max(pa.x, pb.x) + reach;
   const double y0 = std::min(pa.y, pb.y) - reach, y1 = std::max(pa.y, pb.y) + reach;
   auto neighbour = [&](int k, int e) { return k == e || k == (e + 1) % n || k == (e + n - 1) % n; };
@@ -67,6 +81,11 @@ bool split_line_admissible(std::span<const Point> p, std::span<const double> the
     const double local = std::min(edges * std::max(1.0, theta[k] / kPi), cap);
     const double d = distance_to_segment(q, pa, pb);
     if (d < rule.node_clearance * local) return false;
+    if (rule.grading > 0.0) {
+      const double u = l2 > 0.0 ? std::clamp(((q.x - pa.x) * lx + (q.y - pa.y) * ly) / l2, 0.0, 1.0) : 0.5;
+      const double h = (ha + (hb - ha) * u) * scale;
+      if (h > ratio * edges && h > edges + rule.grading * d) return false;
+    }
     // Two consecutive nodes both closer than strip_clearance: the line runs
     // along the edge between them, cutting a strip thinner than the edge.
     if (d < rule.strip_clearance * local) {

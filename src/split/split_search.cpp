@@ -244,24 +244,30 @@ class SplitSearch {
     // Passes: the best 32, then all candidates; then cuts of a single
     // corner (a 3-node half needs three nodes on a short line: a dense,
     // badly shaped 4-1-1 patch); then halves of poor quality; last, thin
-    // cuts (small angles, thin halves) rather than the fallback.
+    // cuts (small angles, thin halves) rather than the fallback. Stages 0-3
+    // run first with the grading rule (split_admissibility.hpp), then again
+    // without it.
     Scored rejected{0.0, -1, -1};
-    for (int pass = 0; pass < 6; ++pass) {
-      allow_corner_cuts_ = pass >= 2;
-      min_half_quality_ = pass >= 3 ? 0.0 : kMinHalfQuality;
-      min_angle_ = pass >= 4 ? kMinCutAngleRelaxed : kMinCutAngle;
-      min_half_area_ = pass >= 4 ? kMinHalfAreaRelaxed : kMinHalfArea;
-      // split_admissibility.hpp: pass 5 repeats pass 4 without the rule (a
+    for (int pass = 0; pass < 10; ++pass) {
+      const int stage = pass < 4 ? pass : pass - 4;
+      allow_corner_cuts_ = stage >= 2;
+      min_half_quality_ = stage >= 3 ? 0.0 : kMinHalfQuality;
+      min_angle_ = stage >= 4 ? kMinCutAngleRelaxed : kMinCutAngle;
+      min_half_area_ = stage >= 4 ? kMinHalfAreaRelaxed : kMinHalfArea;
+      // split_admissibility.hpp: stage 5 repeats stage 4 without the rule (a
       // sliver beats the fallback's fans when nothing else is left).
-      admissibility_ = pass < 4 ? Admissibility{} : pass == 4 ? kLastResortAdmissibility : kNoAdmissibility;
-      // Pass 1 repeats pass 0 without the limit, so the limit only trades
+      admissibility_ = pass < 4     ? kGradedAdmissibility
+                       : stage < 4  ? Admissibility{}
+                       : stage == 4 ? kLastResortAdmissibility
+                                    : kNoAdmissibility;
+      // Stage 1 repeats stage 0 without the limit, so the limit only trades
       // the bound's pruning against re-running: the line chosen is the same.
-      const std::size_t keep = pass == 0 ? 8 : std::size_t{1} << 30;
+      const std::size_t keep = stage == 0 ? 8 : std::size_t{1} << 30;
       const int stride = n_ > stride_cap_ ? (n_ + stride_cap_ - 1) / stride_cap_ : 1;
-      if (pass == 0) {
+      if (stage == 0) {
         best_candidates(1, stride, best);
         if (best.empty()) {
-          pass = 1;  // no candidate under these rules at all
+          ++pass;  // no candidate under these rules at all: skip stage 1
           continue;
         }
         if (auto m = validate(best[0].a, best[0].b)) return SplitChoice{best[0].a, best[0].b, *m, best[0].cost};
@@ -270,10 +276,10 @@ class SplitSearch {
       best_candidates(keep, stride, cands);
       std::sort(cands.begin(), cands.end());
       for (const Scored& c : cands) {
-        if (pass <= 1 && c.a == rejected.a && c.b == rejected.b) continue;  // validated above, same rules
+        if (stage <= 1 && c.a == rejected.a && c.b == rejected.b) continue;  // validated above, same rules
         if (auto m = validate(c.a, c.b)) return SplitChoice{c.a, c.b, *m, c.cost};
       }
-      if (pass == 0 && cands.size() < keep) pass = 1;  // the first pass already saw them all
+      if (stage == 0 && cands.size() < keep) ++pass;  // the first stage already saw them all
     }
     return std::nullopt;
   }
@@ -549,7 +555,7 @@ class SplitSearch {
   double min_angle_ = kMinCutAngle;
   double min_half_area_ = kMinHalfArea;
   double min_half_quality_ = kMinHalfQuality;
-  Admissibility admissibility_;
+  Admissibility admissibility_ = kGradedAdmissibility;
 };
 
 }  // namespace
