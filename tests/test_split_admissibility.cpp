@@ -124,6 +124,46 @@ TEST(SplitAdmissibility, LineAlongASideCutsNoStrip) {
   EXPECT_FALSE(split_line_admissible(p, interior_angles(p), 7, 17, 5, strip));
 }
 
+// A 12 x 4 rectangle whose bottom is fine (edges 0.5) and whose other sides
+// are coarse (edges 2): a line across with the coarse spacing must keep away
+// from the fine bottom. Counter-clockwise from (0,0): bottom 0..23 (x = 0.5
+// k), 24 (12,0), 25 (12,2), top 26..32 (x = 12, 10, ..., 0), 33 (0,2).
+std::vector<Point> fine_bottom_box() {
+  std::vector<Point> p;
+  for (int k = 0; k < 24; ++k) p.push_back({0.5 * k, 0});
+  p.push_back({12, 0});
+  p.push_back({12, 2});
+  for (int x = 12; x >= 0; x -= 2) p.push_back({static_cast<double>(x), 4});
+  p.push_back({0, 2});
+  return p;
+}
+
+TEST(SplitAdmissibility, CoarseLineKeepsAwayFromAFineSide) {
+  const std::vector<Point> p = fine_bottom_box();
+  const std::vector<double> t = interior_angles(p);
+  const int left = static_cast<int>(p.size()) - 1, right = 25;  // (0,2) and (12,2)
+  ASSERT_EQ(p[right].x, 12.0);
+  ASSERT_EQ(p[right].y, 2.0);
+  // (0,2)-(12,2) with 5 nodes: spacing 2, the fine bottom nodes 2 away
+  // (2 <= 0.5 + 2 x 2): admissible with the grading.
+  EXPECT_TRUE(split_line_admissible(p, t, right, left, 5, kGradedAdmissibility));
+  // The same ends moved down to 0.5 above the bottom: spacing 2 is more
+  // than 3 x 0.5 and more than 0.5 + 2 x 0.5. Refused with the grading, but
+  // the old rule lets it pass (0.5 > 0.2 x 0.5 from every bottom node).
+  std::vector<Point> q = p;
+  q[left] = {0, 0.5};
+  q[right] = {12, 0.5};
+  const std::vector<double> tq = interior_angles(q);
+  EXPECT_FALSE(split_line_admissible(q, tq, right, left, 5, kGradedAdmissibility));
+  EXPECT_TRUE(split_line_admissible(q, tq, right, left, 5));
+  // With 23 nodes the line is as fine as the bottom: admissible again.
+  EXPECT_TRUE(split_line_admissible(q, tq, right, left, 23, kGradedAdmissibility));
+  // A uniform mesh never meets the rule: the unit rectangle's lines.
+  const std::vector<Point> r = rectangle();
+  EXPECT_TRUE(split_line_admissible(r, interior_angles(r), 5, 11, 3, kGradedAdmissibility));
+  EXPECT_TRUE(split_line_admissible(r, interior_angles(r), 2, 8, 1, kGradedAdmissibility));
+}
+
 }  // namespace
 }  // namespace quadsplit::detail
 
@@ -185,6 +225,36 @@ TEST(SplitAdmissibility, NoSliverCascadeAtAHoleVertexOnASplitLine) {
   EXPECT_LT(m.quads.size(), 450u);        // was 705: the cascade's slivers
   const quadsplit::QuadMesh full = quadsplit::mesh(d);
   EXPECT_GT(quadsplit::summarize_quality(full).min_scaled_jacobian, 0.5);  // was 0.000
+}
+
+// A coarse box around a fine flap (tests/data/quality/coarse_box_fine_flap.poly,
+// our own): a 10 x 10 square with edges of 2 around a thin tilted ellipse
+// with edges of 0.04, like gmsh_wing's flap. Lines between the coarse nodes
+// passed the flap closely, and the strips between them and the flap were
+// filled with fans of lines ending at the few nodes of the coarse line:
+// 67 quads outside 30-150 degrees, min SJ 0.203. With the grading rule:
+// none, 0.528.
+TEST(SplitAdmissibility, CoarseBoxAroundAFineFlapGetsNoFans) {
+  const quadsplit::Domain d =
+      quadsplit::read_poly(std::string(QUADSPLIT_TEST_DATA) + "/quality/coarse_box_fine_flap.poly");
+  quadsplit::MeshOptions o;
+  o.threads = 1;
+  const quadsplit::QuadMesh m = quadsplit::mesh(d, o);
+  ASSERT_TRUE(quadsplit::check_mesh(m, d).ok());
+  // No corner of the domain is sharper than 90 degrees: every quad must
+  // have its angles within 30-150 degrees, i.e. a scaled Jacobian >= 0.5.
+  int bad = 0;
+  for (double sj : quadsplit::scaled_jacobians(m)) bad += sj < 0.5 ? 1 : 0;
+  EXPECT_EQ(bad, 0);  // was 67
+  EXPECT_GT(quadsplit::summarize_quality(m).min_scaled_jacobian, 0.5);  // was 0.203
+  o.threads = 2;
+  const quadsplit::QuadMesh m2 = quadsplit::mesh(d, o);
+  EXPECT_EQ(m.quads, m2.quads);
+  ASSERT_EQ(m.nodes.size(), m2.nodes.size());
+  for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+    EXPECT_EQ(m.nodes[i].x, m2.nodes[i].x);
+    EXPECT_EQ(m.nodes[i].y, m2.nodes[i].y);
+  }
 }
 
 }  // namespace
