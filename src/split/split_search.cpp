@@ -249,6 +249,8 @@ class SplitSearch {
     // without it.
     Scored rejected{0.0, -1, -1};
     for (int pass = 0; pass < 10; ++pass) {
+      // Without the grading the same lines fail again, unless it refused one.
+      if (pass == 4 && !grading_refused_) pass = 8;
       const int stage = pass < 4 ? pass : pass - 4;
       allow_corner_cuts_ = stage >= 2;
       min_half_quality_ = stage >= 3 ? 0.0 : kMinHalfQuality;
@@ -538,7 +540,11 @@ class SplitSearch {
     if (!crosses_nothing(a, b)) return std::nullopt;
     const int m = nodes_on_split(work_, walk_[a], walk_[b], a, b, n_);
     if (!half_ok(a, b, m) || !half_ok(b, a, m)) return std::nullopt;
-    if (!split_line_admissible(g_.p, g_.theta, a, b, m, admissibility_)) return std::nullopt;
+    if (!split_line_admissible(g_.p, g_.theta, a, b, m, admissibility_)) {
+      if (admissibility_.grading > 0.0 && !grading_refused_)
+        grading_refused_ = split_line_admissible(g_.p, g_.theta, a, b, m, Admissibility{});
+      return std::nullopt;
+    }
     return m;
   }
 
@@ -556,6 +562,7 @@ class SplitSearch {
   double min_half_area_ = kMinHalfArea;
   double min_half_quality_ = kMinHalfQuality;
   Admissibility admissibility_ = kGradedAdmissibility;
+  bool grading_refused_ = false;  // a line failed the grading alone
 };
 
 }  // namespace
