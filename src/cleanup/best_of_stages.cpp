@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "cleanup/boundary_fan.hpp"
+#include "cleanup/flat_vertex_insert.hpp"
 #include "cleanup/topological_cleanup.hpp"
 #include "quadsplit/quality.hpp"
 #include "smooth/quality_stages.hpp"
@@ -75,12 +76,28 @@ void run_variant(Run& run, const CleanupRules& rules, const MeshOptions& options
   }
 }
 
+// On the mesh chosen: input corners above 150 degrees in too few quads get
+// a new interior node (src/cleanup/flat_vertex_insert.hpp), reported as a stage.
+std::vector<StageReport> with_flat_insertions(WorkMesh& work, const MeshOptions& options,
+                                              std::vector<StageReport> stages) {
+  if (!options.cleanup || options.smooth_sweeps <= 0 || work.quads.empty()) return stages;
+  const auto start = std::chrono::steady_clock::now();
+  StageReport r;
+  r.name = "flat_insert";
+  r.min_sj_before = stages.empty() ? min_scaled_jacobian(work, options.threads) : stages.back().min_sj_after;
+  r.moves = insert_at_flat_vertices(work).moves;
+  r.min_sj_after = r.moves > 0 ? min_scaled_jacobian(work, options.threads) : r.min_sj_before;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  stages.push_back(r);
+  return stages;
+}
+
 }  // namespace
 
 std::vector<StageReport> improve_quality_best_of(WorkMesh& work, const MeshOptions& options) {
   const bool alternatives = options.cleanup && options.smooth_sweeps > 0 && !work.quads.empty() &&
                             work.quads.size() <= kBestOfMaxQuads;
-  if (!alternatives) return improve_quality(work, options);
+  if (!alternatives) return with_flat_insertions(work, options, improve_quality(work, options));
 
   // The alternatives: quads piled onto an interior node above valence 5
   // (or 4) made expensive. (Without the boundary moves at all never won on
@@ -128,7 +145,7 @@ std::vector<StageReport> improve_quality_best_of(WorkMesh& work, const MeshOptio
     work = std::move(runs[i].work);
     stages = std::move(runs[i].stages);
   }
-  return stages;
+  return with_flat_insertions(work, options, std::move(stages));
 }
 
 }  // namespace quadsplit::detail

@@ -258,9 +258,9 @@ def quality_stages(exe, folder):
     with open(os.path.join(folder, "plate.poly"), "w") as f:
         f.write(plate_poly())
     runs = (
-        ([], ["cleanup", "smooth:laplace", "optimize"]),
-        (["--smoother", "laplace"], ["cleanup", "smooth:laplace", "optimize"]),
-        (["--smoother", "angle"], ["cleanup", "smooth:angle", "optimize"]),
+        ([], ["cleanup", "smooth:laplace", "optimize", "flat_insert"]),
+        (["--smoother", "laplace"], ["cleanup", "smooth:laplace", "optimize", "flat_insert"]),
+        (["--smoother", "angle"], ["cleanup", "smooth:angle", "optimize", "flat_insert"]),
         (["--smoother", "optimize", "--no-cleanup"], ["optimize"]),
         (["--no-cleanup"], ["smooth:laplace", "optimize"]),
         (["--smooth", "0"], ["cleanup"]),
