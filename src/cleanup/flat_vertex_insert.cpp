@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <span>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -56,19 +58,27 @@ struct Judged {
   bool valid = true;
 };
 
-// Lexicographic: fewer quads below 0.5, then a higher worst, then fewer irregular nodes.
+// Lexicographic: fewer quads below 0.5, then fewer irregular nodes, then a higher worst.
 bool better(const Judged& a, const Judged& b) {
   if (a.valid != b.valid) return a.valid;
   if (a.below != b.below) return a.below < b.below;
-  if (a.worst > b.worst + 1e-12 || a.worst < b.worst - 1e-12) return a.worst > b.worst;
-  return a.irregular < b.irregular;
+  if (a.irregular != b.irregular) return a.irregular < b.irregular;
+  return a.worst > b.worst + 1e-12;
 }
 
 class Inserter {
  public:
-  explicit Inserter(WorkMesh& w) : w_(w), inc_(w.size()) {
+  // The quads at each node in compressed rows (two passes, no per-node
+  // allocation: a 10^5-quad mesh with one candidate pays for this only);
+  // the few rows an insertion changes, and the new nodes', live in over_.
+  explicit Inserter(WorkMesh& w) : w_(w), start_(w.size() + 1, 0) {
+    for (const Quad& q : w.quads)
+      for (NodeId v : q) ++start_[static_cast<std::size_t>(v) + 1];
+    for (std::size_t v = 0; v < w.size(); ++v) start_[v + 1] += start_[v];
+    rows_.resize(static_cast<std::size_t>(start_.back()));
+    std::vector<std::int32_t> fill(start_.begin(), start_.end() - 1);
     for (std::size_t q = 0; q < w.quads.size(); ++q)
-      for (NodeId v : w.quads[q]) inc_[v].push_back(static_cast<std::int32_t>(q));
+      for (NodeId v : w.quads[q]) rows_[static_cast<std::size_t>(fill[v]++)] = static_cast<std::int32_t>(q);
   }
 
   // One corner: the best of the two sides, each alone or as a chain of two; kept if it pays.
@@ -105,13 +115,34 @@ class Inserter {
 
  private:
   WorkMesh& w_;
-  std::vector<std::vector<std::int32_t>> inc_;  // quads at each node
+  std::vector<std::int32_t> start_, rows_;                        // quads at each node (as built)
+  std::unordered_map<NodeId, std::vector<std::int32_t>> over_;  // rows changed since
   // Undo log of one attempt.
   std::size_t log_nodes_ = 0, log_quads_ = 0;
   bool logging_ = false;
   std::vector<std::pair<std::int32_t, Quad>> old_quads_;
   std::vector<std::pair<NodeId, Point>> old_points_;
-  std::vector<std::pair<NodeId, std::vector<std::int32_t>>> old_inc_;
+  struct OldRow {
+    NodeId v;
+    bool had;  // an over_ row existed
+    std::vector<std::int32_t> row;
+  };
+  std::vector<OldRow> old_inc_;
+
+  std::span<const std::int32_t> inc(NodeId v) const {
+    if (!over_.empty()) {
+      const auto it = over_.find(v);
+      if (it != over_.end()) return it->second;
+    }
+    if (static_cast<std::size_t>(v) + 1 >= start_.size()) return {};
+    return {rows_.data() + start_[v], static_cast<std::size_t>(start_[v + 1] - start_[v])};
+  }
+  std::vector<std::int32_t>& mut(NodeId v) {
+    const auto it = over_.find(v);
+    if (it != over_.end()) return it->second;
+    const std::span<const std::int32_t> r = inc(v);
+    return over_[v] = std::vector<std::int32_t>(r.begin(), r.end());
+  }
   std::vector<NodeId> moved_;  // nodes to place after a rewrite
 
   void begin_log() {
@@ -128,14 +159,23 @@ class Inserter {
   void undo() {
     for (auto it = old_points_.rbegin(); it != old_points_.rend(); ++it) w_.pts[it->first] = it->second;
     for (auto it = old_quads_.rbegin(); it != old_quads_.rend(); ++it) w_.quads[it->first] = it->second;
-    for (auto it = old_inc_.rbegin(); it != old_inc_.rend(); ++it)
-      if (static_cast<std::size_t>(it->first) < log_nodes_) inc_[it->first] = std::move(it->second);
+    for (auto it = old_inc_.rbegin(); it != old_inc_.rend(); ++it) {
+      if (it->had)
+        over_[it->v] = std::move(it->row);
+      else
+        over_.erase(it->v);
+    }
+    for (std::size_t v = log_nodes_; v < w_.size(); ++v) over_.erase(static_cast<NodeId>(v));
     w_.roll_back(log_nodes_, log_quads_);
-    inc_.resize(log_nodes_);
     log_clear();
   }
   void save_inc(NodeId v) {
-    if (static_cast<std::size_t>(v) < log_nodes_) old_inc_.emplace_back(v, inc_[v]);
+    if (static_cast<std::size_t>(v) >= log_nodes_) return;  // a new node: dropped by undo
+    const auto it = over_.find(v);
+    if (it != over_.end())
+      old_inc_.push_back({v, true, it->second});
+    else
+      old_inc_.push_back({v, false, {}});
   }
   void set_quad(std::int32_t q, const Quad& quad) {
     old_quads_.emplace_back(q, w_.quads[q]);
@@ -148,7 +188,7 @@ class Inserter {
 
   // Quad and corner of the directed edge a -> c, or {-1, -1}.
   std::pair<std::int32_t, int> edge(NodeId a, NodeId c) const {
-    for (std::int32_t q : inc_[a]) {
+    for (std::int32_t q : inc(a)) {
       const Quad& Q = w_.quads[q];
       const int k = corner_of(Q, a);
       if (Q[(k + 1) & 3] == c) return {q, k};
@@ -157,8 +197,8 @@ class Inserter {
   }
   // Closed star: every edge at v is shared by two quads.
   bool interior(NodeId v) const {
-    if (inc_[v].empty()) return false;
-    for (std::int32_t q : inc_[v]) {
+    if (inc(v).empty()) return false;
+    for (std::int32_t q : inc(v)) {
       const Quad& Q = w_.quads[q];
       const int k = corner_of(Q, v);
       if (edge(Q[(k + 1) & 3], v).first < 0 || edge(v, Q[(k + 3) & 3]).first < 0) return false;
@@ -194,7 +234,7 @@ class Inserter {
     // The removed edge may be a leader's if both its ends are input nodes: it stays.
     if (w_.fixed[e0] && w_.fixed[e1]) return false;
     // The losing node keeps a quad (an interior one keeps three).
-    const std::size_t has = inc_[lose].size();
+    const std::size_t has = inc(lose).size();
     if (has < 2 || (interior(lose) && has < 4)) return false;
     if (neighbour) *neighbour = nb.first;
     return true;
@@ -225,17 +265,17 @@ class Inserter {
     for (NodeId v : H) h += w_.spacing[v] / 6.0;
     for (NodeId v : H) save_inc(v);
     const NodeId n = w_.add_node(at, h, false, 4);
-    inc_.emplace_back();
+    over_[n];
     const std::int32_t third = static_cast<std::int32_t>(w_.quads.size());
     set_quad(q, {H[0], H[1], H[2], n});
     set_quad(other, {H[2], H[3], H[4], n});
     w_.quads.push_back({H[4], H[5], H[0], n});
     for (NodeId v : H) {
-      auto& l = inc_[v];
+      auto& l = mut(v);
       l.erase(std::remove_if(l.begin(), l.end(), [&](std::int32_t x) { return x == q || x == other; }), l.end());
     }
     for (std::int32_t t : {q, other, third})
-      for (NodeId v : w_.quads[t]) inc_[v].push_back(t);
+      for (NodeId v : w_.quads[t]) mut(v).push_back(t);
     moved_.push_back(n);
     for (NodeId v : H)
       if (!w_.fixed[v] && interior(v)) moved_.push_back(v);
@@ -256,7 +296,7 @@ class Inserter {
       // The loser r (side 0) sits at corner 1 of (t, r, b, n); p (side 1) at corner 1 of (b, p, u, n).
       const std::int32_t lq = side == 0 ? third : q;
       const NodeId lost = w_.quads[lq][1];
-      if (!w_.fixed[lost] || inc_[lost].size() != 1 || insert(lq, 1, side) < 0) {
+      if (!w_.fixed[lost] || inc(lost).size() != 1 || insert(lq, 1, side) < 0) {
         undo();
         return false;
       }
@@ -275,7 +315,7 @@ class Inserter {
   void place(NodeId v) {
     static constexpr double kDir[8][2] = {{1, 0},  {0.7071, 0.7071},   {0, 1},  {-0.7071, 0.7071},
                                           {-1, 0}, {-0.7071, -0.7071}, {0, -1}, {0.7071, -0.7071}};
-    const auto& quads = inc_[v];
+    const std::span<const std::int32_t> quads = inc(v);
     if (quads.empty()) return;
     const Point p0 = w_.pts[v];
     double h = INFINITY, mean = 0.0;
@@ -336,8 +376,8 @@ class Inserter {
     Judged j;
     std::vector<std::int32_t> quads;
     for (NodeId v : nodes) {
-      quads.insert(quads.end(), inc_[v].begin(), inc_[v].end());
-      if (interior(v) && inc_[v].size() != 4) ++j.irregular;
+      quads.insert(quads.end(), inc(v).begin(), inc(v).end());
+      if (interior(v) && inc(v).size() != 4) ++j.irregular;
     }
     std::sort(quads.begin(), quads.end());
     quads.erase(std::unique(quads.begin(), quads.end()), quads.end());
