@@ -89,8 +89,9 @@ TEST_P(EveryE2e, BestOfIsNeverWorseThanTheDefaultStages) {
   EXPECT_LE(ib.irregular, ip.irregular);
   EXPECT_LE(below_half(best), below_half(plain));
   // The reports are those of the mesh returned.
-  ASSERT_EQ(stages.size(), 3u);
+  ASSERT_EQ(stages.size(), 4u);
   EXPECT_EQ(stages.front().name, "cleanup");
+  EXPECT_EQ(stages.back().name, "flat_insert");
   EXPECT_DOUBLE_EQ(stages.back().min_sj_after, sj_best);
   for (const StageReport& s : stages) EXPECT_GE(s.min_sj_after, s.min_sj_before) << s.name;
 }

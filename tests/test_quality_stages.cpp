@@ -66,7 +66,8 @@ TEST_P(EveryInput, NoStageLowersTheMinimumScaledJacobian) {
       o.cleanup = cleanup;
       const quadsplit::QuadMesh mesh = quadsplit::mesh(domain, o);
       ASSERT_TRUE(quadsplit::check_mesh(mesh, domain).ok());
-      const std::size_t want = (cleanup ? 1u : 0u) + (smoother == Smoother::optimize ? 1u : 2u);
+      // With the clean-up: cleanup first and flat_insert last (src/cleanup/flat_vertex_insert.hpp).
+      const std::size_t want = (cleanup ? 2u : 0u) + (smoother == Smoother::optimize ? 1u : 2u);
       ASSERT_EQ(mesh.stages.size(), want);
       for (std::size_t i = 0; i < mesh.stages.size(); ++i) {
         const quadsplit::StageReport& s = mesh.stages[i];

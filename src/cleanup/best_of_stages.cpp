@@ -86,6 +86,25 @@ std::vector<StageReport> with_flat_insertions(WorkMesh& work, const MeshOptions&
   r.name = "flat_insert";
   r.min_sj_before = stages.empty() ? min_scaled_jacobian(work, options.threads) : stages.back().min_sj_after;
   r.moves = insert_at_flat_vertices(work).moves;
+  if (r.moves > 0 && work.quads.size() <= kBestOfMaxQuads) {
+    // The new nodes are valence 3: a second clean-up (with the pair moves)
+    // and smoothing from this mesh may pair them away; kept if no worse.
+    WorkMesh again = work;
+    CleanupRules rules;
+    rules.pair_moves = true;
+    const CleanupStats c = topological_cleanup(again, 3, min_scaled_jacobian(again, 1), rules);
+    MeshOptions rest = options;
+    rest.cleanup = false;
+    rest.threads = 1;
+    const std::vector<StageReport> more = improve_quality(again, rest);
+    std::size_t moves = c.collapses + c.swaps + c.removals + boundary_fans(again).moves;
+    moves += insert_at_flat_vertices(again).moves;
+    for (const StageReport& m : more) moves += m.moves;
+    if (pareto_better(judge_final_quality(again), judge_final_quality(work))) {
+      work = std::move(again);
+      r.moves += moves;
+    }
+  }
   r.min_sj_after = r.moves > 0 ? min_scaled_jacobian(work, options.threads) : r.min_sj_before;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   stages.push_back(r);

@@ -44,7 +44,11 @@ bool pareto_better(const FinalQuality& a, const FinalQuality& b);
 /// valence-4 rules, the pair moves, the pair moves with the valence-5 rule). An alternative replaces
 /// the result only if it is no worse in final minimum scaled Jacobian,
 /// irregular interior nodes and quads with an angle outside 30-150 degrees,
-/// and better in one of them. The stage reports are those of the mesh returned.
+/// and better in one of them. Then, with the clean-up and smoothing on, the
+/// mesh chosen gets the flat-vertex insertions (cleanup/flat_vertex_insert.hpp,
+/// stage "flat_insert"); where one was made (meshes up to kBestOfMaxQuads),
+/// the clean-up with the pair moves and the smoothing stages run once more
+/// from there, kept by the same rule. The stage reports are those of the mesh returned.
 std::vector<StageReport> improve_quality_best_of(WorkMesh& work, const MeshOptions& options);
 
 }  // namespace quadsplit::detail
