@@ -26,10 +26,13 @@ struct FlatInsertStats {
 /// insertion is made once more at r, away from b (r back to its count, the
 /// hexagon's far node gains one). n and the hexagons' free nodes are then
 /// placed by a compass search on the worst quality of their quads (with the
-/// edge floor, core/edge_floor.hpp). The insertion is kept only if every
-/// quad at the touched nodes is valid, their worst scaled Jacobian rises,
-/// fewer of them are below 0.5, and at most `max_irregular` more interior
-/// nodes are irregular; otherwise the mesh is restored. No edge between two
+/// edge floor, core/edge_floor.hpp). Of the four options (two sides, alone
+/// or chained) the one with the fewest quads below 0.5 at the touched nodes,
+/// then the fewest irregular interior nodes, then the highest worst is
+/// taken; it is kept only if every quad at the touched nodes is valid, fewer
+/// of them are below 0.5, their worst scaled Jacobian is not lower, and at
+/// most `max_irregular` more interior nodes are irregular; otherwise the
+/// mesh is restored exactly. No edge between two
 /// input nodes is removed, no input node moves, so the mesh minimum never
 /// drops. A mesh without candidates costs one pass over its quads.
 FlatInsertStats insert_at_flat_vertices(WorkMesh& work, int max_irregular = 3);
