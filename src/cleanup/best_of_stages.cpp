@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "cleanup/boundary_fan.hpp"
+#include "cleanup/flat_vertex_insert.hpp"
 #include "cleanup/topological_cleanup.hpp"
 #include "quadsplit/quality.hpp"
 #include "smooth/quality_stages.hpp"
@@ -75,12 +76,47 @@ void run_variant(Run& run, const CleanupRules& rules, const MeshOptions& options
   }
 }
 
+// On the mesh chosen: input corners above 150 degrees in too few quads get
+// a new interior node (src/cleanup/flat_vertex_insert.hpp), reported as a stage.
+std::vector<StageReport> with_flat_insertions(WorkMesh& work, const MeshOptions& options,
+                                              std::vector<StageReport> stages) {
+  if (!options.cleanup || options.smooth_sweeps <= 0 || work.quads.empty()) return stages;
+  const auto start = std::chrono::steady_clock::now();
+  StageReport r;
+  r.name = "flat_insert";
+  r.min_sj_before = stages.empty() ? min_scaled_jacobian(work, options.threads) : stages.back().min_sj_after;
+  r.moves = insert_at_flat_vertices(work).moves;
+  if (r.moves > 0 && work.quads.size() <= kBestOfMaxQuads) {
+    // The new nodes are valence 3: a second clean-up (with the pair moves)
+    // and smoothing from this mesh may pair them away; kept if no worse.
+    WorkMesh again = work;
+    CleanupRules rules;
+    rules.pair_moves = true;
+    const CleanupStats c = topological_cleanup(again, 3, min_scaled_jacobian(again, 1), rules);
+    MeshOptions rest = options;
+    rest.cleanup = false;
+    rest.threads = 1;
+    const std::vector<StageReport> more = improve_quality(again, rest);
+    std::size_t moves = c.collapses + c.swaps + c.removals + boundary_fans(again).moves;
+    moves += insert_at_flat_vertices(again).moves;
+    for (const StageReport& m : more) moves += m.moves;
+    if (pareto_better(judge_final_quality(again), judge_final_quality(work))) {
+      work = std::move(again);
+      r.moves += moves;
+    }
+  }
+  r.min_sj_after = r.moves > 0 ? min_scaled_jacobian(work, options.threads) : r.min_sj_before;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  stages.push_back(r);
+  return stages;
+}
+
 }  // namespace
 
 std::vector<StageReport> improve_quality_best_of(WorkMesh& work, const MeshOptions& options) {
   const bool alternatives = options.cleanup && options.smooth_sweeps > 0 && !work.quads.empty() &&
                             work.quads.size() <= kBestOfMaxQuads;
-  if (!alternatives) return improve_quality(work, options);
+  if (!alternatives) return with_flat_insertions(work, options, improve_quality(work, options));
 
   // The alternatives: quads piled onto an interior node above valence 5
   // (or 4) made expensive. (Without the boundary moves at all never won on
@@ -128,7 +164,7 @@ std::vector<StageReport> improve_quality_best_of(WorkMesh& work, const MeshOptio
     work = std::move(runs[i].work);
     stages = std::move(runs[i].stages);
   }
-  return stages;
+  return with_flat_insertions(work, options, std::move(stages));
 }
 
 }  // namespace quadsplit::detail
