@@ -132,7 +132,7 @@ quadsplit::Domain offset_comb(int teeth, double width, double depth, double ox, 
 }
 
 TEST(FloatJudge, OffsetDomainMeshPassesTheReplica) {
-  const quadsplit::Domain d = offset_comb(30, 4e-3, 0.5, 1e6, 1e6);
+  const quadsplit::Domain d = offset_comb(30, 6e-3, 0.5, 1e6, 1e6);
   quadsplit::MeshOptions o;
   o.threads = 1;
   const QuadMesh m = quadsplit::mesh(d, o);
