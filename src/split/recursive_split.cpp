@@ -4,6 +4,8 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <condition_variable>
 #include <deque>
 #include <memory>
@@ -127,10 +129,65 @@ void split_loops(std::vector<Pending>& stack, WorkMesh& work, const MeshOptions&
   }
 }
 
-// What one task made: the nodes after the base's `base` nodes, its quads
-// (node ids >= base are its own), and the valence it gave base nodes.
+// What a task starts from: the distinct nodes of its walk (ids of the mesh,
+// ascending) with their state when it was set aside, and its walk in local
+// ids (node j of the task's mesh is ids[j]). A task reads of the nodes
+// before its own only its walk's, so it needs no copy of the whole mesh
+// (at the top level of a large domain, half its nodes); and as the local
+// ids keep the order of the mesh's, and its new nodes are numbered after
+// them in the same order as after the mesh's, it meshes the same.
+struct TaskStart {
+  std::vector<NodeId> ids;
+  WorkMesh nodes;  // node j: ids[j]'s point, spacing, flags and valence
+  Walk walk;       // local ids
+  int depth = 0;
+};
+
+TaskStart task_start(const Walk& walk, int depth, const WorkMesh& work) {
+  TaskStart s;
+  s.ids = walk;
+  std::sort(s.ids.begin(), s.ids.end());
+  s.ids.erase(std::unique(s.ids.begin(), s.ids.end()), s.ids.end());
+  const std::size_t k = s.ids.size();
+  s.nodes.pts.reserve(k);
+  s.nodes.spacing.reserve(k);
+  s.nodes.fixed.reserve(k);
+  s.nodes.ideal_valence.reserve(k);
+  s.nodes.valence.reserve(k);
+  for (NodeId v : s.ids) {
+    const auto u = static_cast<std::size_t>(v);
+    s.nodes.pts.push_back(work.pts[u]);
+    s.nodes.spacing.push_back(work.spacing[u]);
+    s.nodes.fixed.push_back(work.fixed[u]);
+    s.nodes.ideal_valence.push_back(work.ideal_valence[u]);
+    s.nodes.valence.push_back(work.valence[u]);
+  }
+  s.nodes.clearance = work.clearance;
+  s.nodes.size_sources = work.size_sources;
+  s.walk.reserve(walk.size());
+  for (NodeId v : walk)
+    s.walk.push_back(static_cast<NodeId>(std::lower_bound(s.ids.begin(), s.ids.end(), v) - s.ids.begin()));
+  s.depth = depth;
+  return s;
+}
+
+// True if the task meshes from `work` as it did from its start: of its
+// walk's nodes only the valence may change by more splits (a line ending
+// on one), the points are compared too, to be safe.
+bool same_start(const TaskStart& s, const WorkMesh& work) {
+  for (std::size_t j = 0; j < s.ids.size(); ++j) {
+    const auto u = static_cast<std::size_t>(s.ids[j]);
+    if (s.nodes.valence[j] != work.valence[u] || s.nodes.pts[j].x != work.pts[u].x || s.nodes.pts[j].y != work.pts[u].y)
+      return false;
+  }
+  return true;
+}
+
+// What one task made: its mesh in local ids (the start's nodes, then its
+// own, then its quads).
 struct TaskResult {
   WorkMesh local;
+  bool pooled = false;  // local came from the pool (goes back to it after the merge)
   SplitStats stats;
   std::exception_ptr error;
 };
@@ -161,26 +218,46 @@ void copy_into(std::vector<T>& dst, const std::vector<T>& src) {
   dst.assign(src.begin(), src.end());  // keeps dst's capacity
 }
 
-TaskResult run_task(Pending item, const WorkMesh& base, const MeshOptions& options, double diagonal, MeshPool& pool) {
+TaskResult run_task(const TaskStart& start, const MeshOptions& options, double diagonal, MeshPool& pool) {
   TaskResult r;
   try {
     r.local = pool.take();
-    copy_into(r.local.pts, base.pts);
-    copy_into(r.local.spacing, base.spacing);
-    copy_into(r.local.fixed, base.fixed);
-    copy_into(r.local.ideal_valence, base.ideal_valence);
-    copy_into(r.local.valence, base.valence);
+    r.pooled = true;
+    copy_into(r.local.pts, start.nodes.pts);
+    copy_into(r.local.spacing, start.nodes.spacing);
+    copy_into(r.local.fixed, start.nodes.fixed);
+    copy_into(r.local.ideal_valence, start.nodes.ideal_valence);
+    copy_into(r.local.valence, start.nodes.valence);
     r.local.quads.clear();
-    r.local.clearance = base.clearance;
-    r.local.size_sources = base.size_sources;
+    r.local.clearance = start.nodes.clearance;
+    r.local.size_sources = start.nodes.size_sources;
     std::vector<Pending> stack;
-    stack.push_back(std::move(item));
+    stack.push_back({start.walk, start.depth});
     split_loops(stack, r.local, options, diagonal, r.stats, [](const Walk&) { return false; }, [](Pending&&) {},
                 [](const std::vector<Pending>&) {});
   } catch (...) {
     r.error = std::current_exception();
   }
   return r;
+}
+
+// Keeps of a task's result only exact-size copies of its arrays and
+// returns its mesh to the pool: a result done long before it can be
+// merged (tasks merge in task order, after the top-level splits) then
+// holds no spare capacity, and the next task reuses the mesh.
+void compact(TaskResult& r, MeshPool& pool) {
+  if (r.error || !r.pooled) return;
+  const WorkMesh& l = r.local;
+  WorkMesh own;
+  own.pts.assign(l.pts.begin(), l.pts.end());
+  own.spacing.assign(l.spacing.begin(), l.spacing.end());
+  own.fixed.assign(l.fixed.begin(), l.fixed.end());
+  own.ideal_valence.assign(l.ideal_valence.begin(), l.ideal_valence.end());
+  own.valence.assign(l.valence.begin(), l.valence.end());
+  own.quads.assign(l.quads.begin(), l.quads.end());
+  pool.give(std::move(r.local));
+  r.local = std::move(own);
+  r.pooled = false;
 }
 
 // Makes room for `needed` items: at least twice the capacity, or `expect`.
@@ -191,41 +268,43 @@ void reserve_more(std::vector<T>& v, std::size_t needed, std::size_t expect) {
   hint_huge_pages(v);
 }
 
-// Appends a task's nodes and quads to `work` (whose first `base` nodes are
-// the task's base), then returns its mesh to the pool. `expect_nodes` and
-// `expect_quads` are what the whole mesh will probably need: reserved at
-// once, the arrays are not copied (and their pages not faulted in) again
-// and again as they grow.
-void merge(TaskResult& r, const WorkMesh& base_mesh, WorkMesh& work, SplitStats& stats, MeshPool& pool,
+// Appends a task's own nodes and its quads to `work`, adds the valence it
+// gave its walk's nodes, then returns its mesh to the pool (or frees a
+// compacted one). `expect_nodes` and `expect_quads` are what the whole
+// mesh will probably need: reserved at once, the arrays are not copied
+// (and their pages not faulted in) again and again as they grow.
+void merge(TaskResult& r, const TaskStart& start, WorkMesh& work, SplitStats& stats, MeshPool& pool,
            std::size_t expect_nodes, std::size_t expect_quads) {
   if (r.error) std::rethrow_exception(r.error);
   WorkMesh& l = r.local;
-  const std::size_t base = base_mesh.size();
-  const std::size_t nodes = work.size() + (l.size() - base);
+  const std::size_t k = start.ids.size();
+  const auto from = static_cast<std::ptrdiff_t>(k);
+  const std::size_t nodes = work.size() + (l.size() - k);
   reserve_more(work.pts, nodes, expect_nodes);
   reserve_more(work.spacing, nodes, expect_nodes);
   reserve_more(work.fixed, nodes, expect_nodes);
   reserve_more(work.ideal_valence, nodes, expect_nodes);
   reserve_more(work.valence, nodes, expect_nodes);
   reserve_more(work.quads, work.quads.size() + l.quads.size(), expect_quads);
-  const NodeId offset = static_cast<NodeId>(work.size()) - static_cast<NodeId>(base);
-  const NodeId nbase = static_cast<NodeId>(base);
-  for (std::size_t v = 0; v < base; ++v) work.valence[v] += l.valence[v] - base_mesh.valence[v];
-  work.pts.insert(work.pts.end(), l.pts.begin() + base, l.pts.end());
-  work.spacing.insert(work.spacing.end(), l.spacing.begin() + base, l.spacing.end());
-  work.fixed.insert(work.fixed.end(), l.fixed.begin() + base, l.fixed.end());
-  work.ideal_valence.insert(work.ideal_valence.end(), l.ideal_valence.begin() + base, l.ideal_valence.end());
-  work.valence.insert(work.valence.end(), l.valence.begin() + base, l.valence.end());
+  const NodeId offset = static_cast<NodeId>(work.size()) - static_cast<NodeId>(k);
+  const NodeId nk = static_cast<NodeId>(k);
+  for (std::size_t j = 0; j < k; ++j)
+    work.valence[static_cast<std::size_t>(start.ids[j])] += l.valence[j] - start.nodes.valence[j];
+  work.pts.insert(work.pts.end(), l.pts.begin() + from, l.pts.end());
+  work.spacing.insert(work.spacing.end(), l.spacing.begin() + from, l.spacing.end());
+  work.fixed.insert(work.fixed.end(), l.fixed.begin() + from, l.fixed.end());
+  work.ideal_valence.insert(work.ideal_valence.end(), l.ideal_valence.begin() + from, l.ideal_valence.end());
+  work.valence.insert(work.valence.end(), l.valence.begin() + from, l.valence.end());
+  const NodeId* ids = start.ids.data();
   for (Quad q : l.quads) {
-    for (NodeId& v : q)
-      if (v >= nbase) v += offset;
+    for (NodeId& v : q) v = v >= nk ? v + offset : ids[v];
     work.quads.push_back(q);
   }
   stats.splits += r.stats.splits;
   stats.six_node += r.stats.six_node;
   stats.fallbacks += r.stats.fallbacks;
   stats.mapped += r.stats.mapped;
-  pool.give(std::move(r.local));
+  if (r.pooled) pool.give(std::move(r.local));
   r = TaskResult{};
 }
 
@@ -237,12 +316,17 @@ void merge(TaskResult& r, const WorkMesh& base_mesh, WorkMesh& work, SplitStats&
 struct Expectation {
   double task_square_sum = 0.0, first_square = 1.0, tasks = 0.0;
   std::size_t nodes = 0, quads = 0;
-  template <class Tasks>
-  explicit Expectation(const Tasks& walks) {
-    for (const auto& t : walks) task_square_sum += static_cast<double>(t.walk.size()) * static_cast<double>(t.walk.size());
-    if (!walks.empty())
-      first_square = static_cast<double>(walks.front().walk.size()) * static_cast<double>(walks.front().walk.size());
-    tasks = static_cast<double>(walks.size());
+  template <class Tasks, class WalkOf>
+  Expectation(const Tasks& items, WalkOf walk_of) {
+    for (const auto& t : items) {
+      const auto n = static_cast<double>(walk_of(t).size());
+      task_square_sum += n * n;
+    }
+    if (!items.empty()) {
+      const auto n = static_cast<double>(walk_of(items.front()).size());
+      first_square = n * n;
+    }
+    tasks = static_cast<double>(items.size());
   }
   void after_first(std::size_t base, const WorkMesh& work) {
     const double scale = std::min(16.0 * tasks, 1.1 * task_square_sum / first_square);
@@ -250,32 +334,6 @@ struct Expectation {
     quads = static_cast<std::size_t>(scale * static_cast<double>(work.quads.size()));
   }
 };
-
-// The nodes of `work` (no quads): the base a task set aside now starts from.
-std::shared_ptr<const WorkMesh> node_snapshot(const WorkMesh& work) {
-  auto m = std::make_shared<WorkMesh>();
-  m->pts = work.pts;
-  m->spacing = work.spacing;
-  m->fixed = work.fixed;
-  m->ideal_valence = work.ideal_valence;
-  m->valence = work.valence;
-  m->clearance = work.clearance;
-  m->size_sources = work.size_sources;
-  return m;
-}
-
-// True if a task of `walk` run from `early` meshes as it would from `late`
-// (the same mesh after more splits, which only append nodes and add
-// valence): a task reads of the nodes before its own only its walk's, and
-// of them only what the splits may change is their valence (their points
-// are compared too, to be safe). Its new nodes are numbered after the base,
-// whatever its size, in the same order.
-bool same_walk_state(const Walk& walk, const WorkMesh& early, const WorkMesh& late) {
-  for (NodeId v : walk)
-    if (early.valence[v] != late.valence[v] || early.pts[v].x != late.pts[v].x || early.pts[v].y != late.pts[v].y)
-      return false;
-  return true;
-}
 
 int thread_count(int requested, std::size_t tasks) {
   unsigned t = requested > 0 ? static_cast<unsigned>(requested) : std::max(1u, std::thread::hardware_concurrency());
@@ -285,16 +343,15 @@ int thread_count(int requested, std::size_t tasks) {
 // split_all with threads: a task starts on a worker while the top-level
 // splits go on, as soon as no loop still to split shares a node with its
 // walk (only those splits change its nodes: a line ending on one adds to
-// its valence), from the nodes made so far. It then meshes as it would from
-// the final base (the serial order), only its new nodes are numbered from
-// a lower base; they are merged in task order, renumbered.
+// its valence), from its walk's nodes as they are then. It meshes as it
+// would from the final state (the serial order); the results are merged in
+// task order, renumbered.
 template <class SetAside>
 SplitStats split_all_parallel(std::vector<Pending>& stack, WorkMesh& work, const MeshOptions& options,
                               double diagonal, SetAside set_aside, int threads) {
   struct Job {
     Pending item;
-    Walk walk;  // a copy, to check the walk's state at the end
-    std::shared_ptr<const WorkMesh> base;
+    TaskStart start;
     std::optional<TaskResult> result;
   };
   SplitStats stats;
@@ -309,15 +366,14 @@ SplitStats split_all_parallel(std::vector<Pending>& stack, WorkMesh& work, const
   auto worker = [&] {
     for (;;) {
       Job* job = nullptr;
-      Pending item;
       {
         std::unique_lock<std::mutex> lock(mutex);
         ready.wait(lock, [&] { return stop || taken < queue.size() || closed; });
         if (stop || taken >= queue.size()) return;
         job = &jobs[queue[taken++]];
-        item = std::move(job->item);
       }
-      TaskResult r = run_task(std::move(item), *job->base, options, diagonal, meshes);
+      TaskResult r = run_task(job->start, options, diagonal, meshes);
+      compact(r, meshes);
       {
         std::lock_guard<std::mutex> lock(mutex);
         job->result = std::move(r);
@@ -345,11 +401,10 @@ SplitStats split_all_parallel(std::vector<Pending>& stack, WorkMesh& work, const
     on_stack.resize(work.size(), 0);
     for (const Pending& p : left)
       for (NodeId v : p.walk) on_stack[v] = epoch;
-    std::shared_ptr<const WorkMesh> base;
     std::size_t kept = 0;
     for (std::size_t j : waiting) {
       bool settled = true;
-      for (NodeId v : jobs[j].walk)
+      for (NodeId v : jobs[j].item.walk)
         if (on_stack[v] == epoch) {
           settled = false;
           break;
@@ -358,9 +413,9 @@ SplitStats split_all_parallel(std::vector<Pending>& stack, WorkMesh& work, const
         waiting[kept++] = j;
         continue;
       }
-      if (!base) base = node_snapshot(work);
+      TaskStart start = task_start(jobs[j].item.walk, jobs[j].item.depth, work);
       std::lock_guard<std::mutex> lock(mutex);
-      jobs[j].base = base;
+      jobs[j].start = std::move(start);
       queue.push_back(j);
     }
     if (kept != waiting.size()) ready.notify_all();
@@ -375,8 +430,7 @@ SplitStats split_all_parallel(std::vector<Pending>& stack, WorkMesh& work, const
         [&](Pending&& t) {
           std::lock_guard<std::mutex> lock(mutex);
           waiting.push_back(jobs.size());
-          Walk copy = t.walk;
-          jobs.push_back({std::move(t), std::move(copy), nullptr, std::nullopt});
+          jobs.push_back({std::move(t), TaskStart{}, std::nullopt});
         },
         release);
     if (jobs.empty()) {
@@ -388,10 +442,14 @@ SplitStats split_all_parallel(std::vector<Pending>& stack, WorkMesh& work, const
       closed = true;
     }
     pool.emplace_back(worker);
-    // Merge in task order as each is done. (The check is a safety net: a
-    // task whose walk did change after all is run again from the final base.)
-    const WorkMesh frozen = work;
-    Expectation expect(jobs);
+    // The safety net, before any merge changes a valence: a task whose walk
+    // did change after all is run again (below) from the final state.
+    std::vector<std::optional<TaskStart>> again(jobs.size());
+    for (std::size_t i = 0; i < jobs.size(); ++i)
+      if (!same_start(jobs[i].start, work)) again[i] = task_start(jobs[i].item.walk, jobs[i].item.depth, work);
+    // Merge in task order as each is done.
+    const std::size_t top = work.size();
+    Expectation expect(jobs, [](const Job& j) -> const Walk& { return j.item.walk; });
     for (std::size_t i = 0; i < jobs.size(); ++i) {
       TaskResult r;
       {
@@ -400,15 +458,17 @@ SplitStats split_all_parallel(std::vector<Pending>& stack, WorkMesh& work, const
         r = std::move(*jobs[i].result);
         jobs[i].result.reset();
       }
-      const WorkMesh* base = jobs[i].base.get();
-      if (!same_walk_state(jobs[i].walk, *base, frozen)) {
-        if (!r.error) meshes.give(std::move(r.local));
-        r = run_task(Pending{jobs[i].walk, jobs[i].item.depth}, frozen, options, diagonal, meshes);
-        base = &frozen;
+      const TaskStart* start = &jobs[i].start;
+      if (again[i]) {
+        if (!r.error && r.pooled) meshes.give(std::move(r.local));
+        start = &*again[i];
+        r = run_task(*start, options, diagonal, meshes);
       }
-      merge(r, *base, work, stats, meshes, expect.nodes, expect.quads);
-      if (i == 0) expect.after_first(base->size(), work);
-      jobs[i].base.reset();
+      merge(r, *start, work, stats, meshes, expect.nodes, expect.quads);
+      if (i == 0) expect.after_first(top, work);
+      jobs[i].start = TaskStart{};
+      again[i].reset();
+      std::vector<NodeId>().swap(jobs[i].item.walk);
     }
   } catch (...) {
     error = std::current_exception();
@@ -449,15 +509,18 @@ SplitStats split_all(std::vector<Walk> loops, WorkMesh& work, const MeshOptions&
               [](const std::vector<Pending>&) {});
   if (tasks.empty()) return stats;
 
-  // Every task sees the same base (the nodes so far) and nothing of the
-  // others; their results are appended in task order.
-  const WorkMesh frozen = work;  // small: the input nodes and the first lines' nodes
+  // Every task starts from the nodes as they are now and sees nothing of
+  // the others; their results are appended in task order.
+  std::vector<TaskStart> starts;
+  starts.reserve(tasks.size());
+  for (const Pending& t : tasks) starts.push_back(task_start(t.walk, t.depth, work));
+  const std::size_t top = work.size();
   MeshPool meshes;
-  Expectation expect(tasks);
+  Expectation expect(tasks, [](const Pending& p) -> const Walk& { return p.walk; });
   for (std::size_t i = 0; i < tasks.size(); ++i) {
-    TaskResult r = run_task(std::move(tasks[i]), frozen, options, diagonal, meshes);
-    merge(r, frozen, work, stats, meshes, expect.nodes, expect.quads);
-    if (i == 0) expect.after_first(frozen.size(), work);
+    TaskResult r = run_task(starts[i], options, diagonal, meshes);
+    merge(r, starts[i], work, stats, meshes, expect.nodes, expect.quads);
+    if (i == 0) expect.after_first(top, work);
   }
   return stats;
 }
