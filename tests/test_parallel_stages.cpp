@@ -2,7 +2,9 @@
 // thread count (the renumbering of the result and the clean-up's parallel
 // first tests are covered by test_parallel_smoothing's whole-mesher test);
 // so do the clean-up's topology tables, the hole bridges' candidate search
-// and the splitting whose tasks start during the top-level splits.
+// and the splitting whose tasks start during the top-level splits (from
+// their walk's nodes only, which needs the mesh to depend on the node ids
+// only through their order).
 
 #include <gtest/gtest.h>
 
@@ -222,6 +224,56 @@ TEST(ParallelSplitting, TasksStartedDuringTheTopLevelSplitsGiveTheSameMesh) {
     EXPECT_EQ(w.quads, one.quads) << threads;
     EXPECT_EQ(std::memcmp(w.pts.data(), one.pts.data(), w.pts.size() * sizeof(Point)), 0) << threads;
     EXPECT_EQ(w.valence, one.valence) << threads;
+  }
+}
+
+// A split task starts from its walk's nodes only, renumbered in the order
+// of their ids (src/split/recursive_split.cpp): that is right only if the
+// splitting reads no other node before its own and depends on the ids only
+// through their order. Here the same loops are split in a mesh whose nodes
+// are spread out among unrelated ones (other ids, the same order): the
+// mesh must be the same, node for node, at every thread count.
+TEST(ParallelSplitting, TheMeshDependsOnTheNodeIdsOnlyThroughTheirOrder) {
+  const Domain d = holes_domain(2, 2, 100, 160);  // bridged loops: walks that repeat nodes
+  WorkMesh base;
+  const PreparedDomain prep = prepare_domain(d, base, 1);
+  const std::size_t n = base.size();
+  constexpr NodeId kSpread = 3;  // node v becomes 3 v + 1; 3 v and 3 v + 2 are unused nodes
+  WorkMesh spread;
+  spread.clearance = base.clearance;
+  spread.size_sources = base.size_sources;
+  for (std::size_t v = 0; v < n; ++v) {
+    for (int k = 0; k < kSpread; ++k) {
+      const bool real = k == 1;
+      const Point p = real ? base.pts[v] : Point{3.0 + 0.001 * static_cast<double>(v), 2.0 + 0.5 * k};
+      const NodeId u = spread.add_node(p, real ? base.spacing[v] : 1.0, real ? base.fixed[v] != 0 : false,
+                                       real ? base.ideal_valence[v] : 4);
+      if (real) spread.valence[static_cast<std::size_t>(u)] = base.valence[v];
+    }
+  }
+  std::vector<Walk> loops = prep.loops;
+  for (Walk& w : loops)
+    for (NodeId& v : w) v = kSpread * v + 1;
+  const auto old_id = [&](NodeId v) {  // the spread mesh's id for the plain mesh's node v
+    return static_cast<std::size_t>(v) < n ? kSpread * v + 1 : v - static_cast<NodeId>(n) + kSpread * static_cast<NodeId>(n);
+  };
+  MeshOptions o;
+  for (int threads : {1, 2, 3}) {
+    o.threads = threads;
+    WorkMesh plain = base, wide = spread;
+    split_all(prep.loops, plain, o, prep.diagonal);
+    split_all(loops, wide, o, prep.diagonal);
+    ASSERT_GT(plain.quads.size(), 5000u);
+    ASSERT_EQ(wide.size() - spread.size(), plain.size() - n) << threads;
+    ASSERT_EQ(wide.quads.size(), plain.quads.size()) << threads;
+    for (std::size_t q = 0; q < plain.quads.size(); ++q)
+      for (int i = 0; i < 4; ++i) ASSERT_EQ(wide.quads[q][i], old_id(plain.quads[q][i])) << threads << " quad " << q;
+    for (std::size_t v = n; v < plain.size(); ++v) {
+      const auto u = static_cast<std::size_t>(old_id(static_cast<NodeId>(v)));
+      ASSERT_EQ(std::memcmp(&wide.pts[u], &plain.pts[v], sizeof(Point)), 0) << threads << " node " << v;
+      EXPECT_EQ(wide.valence[u], plain.valence[v]) << threads;
+    }
+    for (std::size_t v = 0; v < n; ++v) EXPECT_EQ(wide.valence[static_cast<std::size_t>(old_id(static_cast<NodeId>(v)))], plain.valence[v]);
   }
 }
 
