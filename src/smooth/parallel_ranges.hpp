@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstddef>
 #include <thread>
 #include <vector>
@@ -55,5 +56,40 @@ void for_each_item(std::size_t n, std::size_t workers, F&& f) {
     for (std::size_t i = next.fetch_add(1); i < n; i = next.fetch_add(1)) f(i, worker);
   });
 }
+
+/// The order in which for_each_item's workers take the blocks of a sweep:
+/// the blocks that took longest in the previous sweep first (the first in
+/// block order), so that no long block is left to one worker at the end
+/// while the other waits. (Sweeps after the first move the few nodes near
+/// what moved before, often in a few blocks of the highest node ids, which
+/// came last.) The blocks are independent, so the order changes the time
+/// only, never the result.
+class BlockSchedule {
+ public:
+  explicit BlockSchedule(std::size_t blocks) : order_(blocks), seconds_(blocks, 0.0) {
+    for (std::size_t b = 0; b < blocks; ++b) order_[b] = b;
+  }
+  /// Calls f(block, worker) for every block, on chunk_count(blocks, threads, 1) workers.
+  template <class F>
+  void run(int threads, F&& f) {
+    const std::size_t n = order_.size();
+    const std::size_t workers = chunk_count(n, threads, 1);
+    if (workers <= 1) {
+      for (std::size_t b = 0; b < n; ++b) f(b, std::size_t{0});
+      return;
+    }
+    for_each_item(n, workers, [&](std::size_t i, std::size_t worker) {
+      const std::size_t b = order_[i];
+      const auto t0 = std::chrono::steady_clock::now();
+      f(b, worker);
+      seconds_[b] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    });
+    std::stable_sort(order_.begin(), order_.end(), [&](std::size_t x, std::size_t y) { return seconds_[x] > seconds_[y]; });
+  }
+
+ private:
+  std::vector<std::size_t> order_;
+  std::vector<double> seconds_;
+};
 
 }  // namespace quadsplit::detail

@@ -102,6 +102,7 @@ OptimizeStats optimize_worst_quality(WorkMesh& work, const NodeRings& rings, int
     touch(v);
     ++sc.moves;
   };
+  BlockSchedule blocks(rings.blocks());
   for (int s = 0; s < sweeps; ++s) {
     // Marks (mark = s) the movable nodes of the quads below target whose
     // ring changed since their last search; each range counts the nodes it
@@ -130,7 +131,7 @@ OptimizeStats optimize_worst_quality(WorkMesh& work, const NodeRings& rings, int
     // colours' node lists, which are ascending, needs no sort.)
     std::size_t moved_before = 0;
     for (const Scratch& sc : scratch) moved_before += sc.moves;
-    for_each_item(rings.blocks(), chunk_count(rings.blocks(), threads, 1), [&](std::size_t block, std::size_t worker) {
+    blocks.run(threads, [&](std::size_t block, std::size_t worker) {
       for (std::int32_t i = rings.inner_start[block]; i < rings.inner_start[block + 1]; ++i) {
         const NodeId v = rings.inner_nodes[static_cast<std::size_t>(i)];
         if (mark[v] == s) search(v, s, scratch[worker]);

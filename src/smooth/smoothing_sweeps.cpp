@@ -148,6 +148,7 @@ SmoothStats smoothing_sweeps(WorkMesh& work, const NodeRings& rings, const Sweep
     }
     ++sc.refused;
   };
+  BlockSchedule blocks(rings.blocks());
   // The blocks' inner nodes (blocks in parallel, each in node order), then
   // the seam nodes colour by colour (a colour's nodes in parallel): each
   // move depends only on points the other nodes moving with it do not
@@ -161,7 +162,7 @@ SmoothStats smoothing_sweeps(WorkMesh& work, const NodeRings& rings, const Sweep
       for (std::size_t i = b; i < e; ++i)
         if (!now || (*now)[nodes[i]] == s) visit(nodes[i], s, sc);
     };
-    for_each_item(rings.blocks(), chunk_count(rings.blocks(), o.threads, 1), [&](std::size_t block, std::size_t worker) {
+    blocks.run(o.threads, [&](std::size_t block, std::size_t worker) {
       run(rings.inner_nodes.data(), static_cast<std::size_t>(rings.inner_start[block]),
           static_cast<std::size_t>(rings.inner_start[block + 1]), scratch[worker]);
     });
