@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <cstring>
 #include <set>
@@ -16,6 +17,7 @@
 #include "core/work_mesh.hpp"
 #include "quadsplit/quadsplit.hpp"
 #include "smooth/node_rings.hpp"
+#include "smooth/parallel_ranges.hpp"
 #include "smooth/quality_optimization.hpp"
 #include "smooth/quality_stages.hpp"
 #include "smooth/ring_quality.hpp"
@@ -126,6 +128,24 @@ TEST(ParallelQuality, TheCacheAndTheIrregularTestDoNotDependOnThreads) {
     return std::find(q.begin(), q.end(), 200 * 421 + 200) != q.end();
   }));
   for (int threads : {1, 2, 3}) EXPECT_TRUE(any_irregular_free_node(w, threads)) << threads;
+}
+
+// The sweeps' block order (longest first after the first sweep) visits
+// every block exactly once per sweep, whatever the threads and timings.
+TEST(ParallelSmoothing, TheBlockScheduleRunsEveryBlockOncePerSweep) {
+  for (int threads : {1, 2, 3}) {
+    BlockSchedule schedule(7);
+    for (int sweep = 0; sweep < 4; ++sweep) {
+      std::vector<std::atomic<int>> runs(7);
+      schedule.run(threads, [&](std::size_t block, std::size_t worker) {
+        ASSERT_LT(worker, static_cast<std::size_t>(threads));
+        runs[block].fetch_add(1);
+        volatile double x = 0.0;  // uneven work: block b costs about b
+        for (std::size_t i = 0; i < 20000 * block; ++i) x = x + 1.0;
+      });
+      for (std::size_t b = 0; b < runs.size(); ++b) EXPECT_EQ(runs[b].load(), 1) << threads << " " << sweep << " " << b;
+    }
+  }
 }
 
 TEST(ParallelSmoothing, SweepsGiveIdenticalPointsForOneTwoAndThreeThreads) {
