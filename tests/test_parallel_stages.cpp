@@ -14,7 +14,9 @@
 #include <optional>
 #include <vector>
 
+#include "cleanup/irregular_count.hpp"
 #include "cleanup/quad_topology.hpp"
+#include "cleanup/topological_cleanup.hpp"
 #include "core/work_mesh.hpp"
 #include "domain/prepare_domain.hpp"
 #include "quadsplit/mesh.hpp"
@@ -275,6 +277,38 @@ TEST(ParallelSplitting, TheMeshDependsOnTheNodeIdsOnlyThroughTheirOrder) {
     }
     for (std::size_t v = 0; v < n; ++v) EXPECT_EQ(wide.valence[static_cast<std::size_t>(old_id(static_cast<NodeId>(v)))], plain.valence[v]);
   }
+}
+
+
+// A quality stage that reports no move leaves the mesh bit for bit as it
+// was (src/smooth/quality_stages.cpp then reports the minimum before as the
+// one after, without a pass over every quad): here a clean-up that still
+// tries (and undoes) moves on an unstructured mesh, after it has converged.
+TEST(QualityStages, ACleanUpWithoutMovesLeavesTheMeshAsItWas) {
+  const Domain d = holes_domain(1, 2, 60, 80);
+  WorkMesh w;
+  const PreparedDomain prep = prepare_domain(d, w, 1);
+  MeshOptions o;
+  o.threads = 1;
+  split_all(prep.loops, w, o, prep.diagonal);
+  ASSERT_GT(w.quads.size(), 2000u);
+  std::size_t moves = 1;
+  int runs = 0;
+  WorkMesh before;
+  for (; moves > 0 && runs < 20; ++runs) {
+    before = w;
+    const CleanupStats s = topological_cleanup(w, 3, -2.0, {}, runs % 2 + 1);
+    moves = s.collapses + s.swaps + s.removals;
+    if (runs == 0) {
+      EXPECT_GT(moves, 0u);  // it did change the mesh at first
+    }
+  }
+  ASSERT_EQ(moves, 0u);
+  ASSERT_TRUE(any_irregular_free_node(before));  // so the last run did try moves
+  ASSERT_EQ(w.size(), before.size());
+  EXPECT_EQ(std::memcmp(w.pts.data(), before.pts.data(), w.pts.size() * sizeof(Point)), 0);
+  EXPECT_EQ(w.quads, before.quads);
+  EXPECT_EQ(w.valence, before.valence);
 }
 
 }  // namespace

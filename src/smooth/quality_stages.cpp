@@ -28,7 +28,10 @@ class StageTimer {
   }
   double finish(std::size_t moves) {
     report_.moves = moves;
-    report_.min_sj_after = min_scaled_jacobian(work_, threads_);
+    // A stage that moved nothing left the mesh as it was (the clean-up undoes
+    // every trial it refuses): its minimum is the one before, without a pass
+    // over every quad (on a structured mesh, all three stages).
+    report_.min_sj_after = moves == 0 ? report_.min_sj_before : min_scaled_jacobian(work_, threads_);
     report_.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
     out_.push_back(report_);
     return report_.min_sj_after;
