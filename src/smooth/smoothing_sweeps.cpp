@@ -12,7 +12,7 @@
 namespace quadsplit::detail {
 namespace {
 
-constexpr std::size_t kNodesPerThread = 4096;  // below this a thread costs more than it saves (a colour of seam nodes: a few us each)
+constexpr std::size_t kNodesPerThread = 20000;  // below this a thread costs more than it saves
 
 // Mean of the edge neighbours; `h2` gets the mean squared edge length.
 Point laplace_target(const WorkMesh& work, const NodeRings& rings, NodeId v, double& h2) {
