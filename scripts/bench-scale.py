@@ -278,6 +278,7 @@ KEPT_SECTIONS = (
     "## Quality stages: cheaper trials, incremental clean-up passes, more parallel parts (session 5)",
     "## Mapped patches",
     "## Two threads (session 6)",
+    "## Session 7 (branch perf7)",
 )
 
 
