@@ -39,16 +39,23 @@ QuadTopology::QuadTopology(WorkMesh& w, int threads) : work(w) {
   owned([&](NodeId v, std::size_t, int) { ++start[static_cast<std::size_t>(v) + 1]; });
   for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
   HugePageArray<std::int32_t> leaving(static_cast<std::size_t>(start[nv]));
+  // The node each leaving half-edge goes to, next to it: the twin search
+  // below reads b's row only, not a quad per candidate (a cache miss each).
+  HugePageArray<NodeId> leaving_to(static_cast<std::size_t>(start[nv]));
   {
     std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
-    owned([&](NodeId v, std::size_t q, int k) { leaving[fill[v]++] = static_cast<std::int32_t>(4 * q + k); });
+    owned([&](NodeId v, std::size_t q, int k) {
+      const std::int32_t i = fill[v]++;
+      leaving[i] = static_cast<std::int32_t>(4 * q + k);
+      leaving_to[i] = w.quads[q][(k + 1) & 3];
+    });
   }
   for_chunks(4 * nq, chunks, [&](std::size_t hb, std::size_t he, std::size_t) {
     for (std::size_t h = hb; h < he; ++h) {
       const NodeId a = from(static_cast<std::int32_t>(h)), b = to(static_cast<std::int32_t>(h));
       std::int32_t t = -1;
       for (std::int32_t i = start[b]; i < start[b + 1]; ++i)
-        if (to(leaving[i]) == a) t = leaving[i];
+        if (leaving_to[i] == a) t = leaving[i];
       twin[h] = t;
     }
   });
