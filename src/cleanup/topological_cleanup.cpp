@@ -75,6 +75,14 @@ class Cleanup {
     // then skips a candidate that failed them unless a move was accepted near
     // it since: the same result for every thread count. (Later passes try
     // little beyond the stamped candidates: the parallel tests would cost more.)
+    // The first tests also write the todo bits: set for the hopeful
+    // candidates only, and set by touched() for every candidate of a quad
+    // whose hopeful bits it raises, so the pass visits what it would try
+    // with every bit set and skips the rest without a look. A skipped one
+    // keeps tried = 0; that is the same as its visit's clock for the later
+    // passes' staleness test, because a candidate is hopeless at its visit
+    // only if no node of its quads was stamped before it (a stamp raises
+    // the hopeful bits of the quads at the node and of their edge neighbours).
     const std::size_t chunks = chunk_count(nq, threads_, kQuadsPerThread);
     // (An accepted move sets every bit of the quads at the nodes it stamps
     // and of their edge neighbours: all that a candidate's first tests read.)
@@ -83,20 +91,35 @@ class Cleanup {
       std::size_t changed = 0;
       const bool first_tests = chunks > 1 && p == 0;
       hopeful_ = first_tests ? &hopeful : nullptr;
-      if (first_tests)
-        for_chunks(nq, chunks, [&](std::size_t b, std::size_t e, std::size_t) {
-          for (std::size_t q = b; q < e; ++q) {
-            if (t_.dead[q]) continue;
-            std::uint8_t bits = 0;
-            for (int k = 0; k < 2; ++k)
-              if (collapse_hopeful(static_cast<std::int32_t>(q), k)) bits |= static_cast<std::uint8_t>(1 << k);
-            for (int k = 0; k < 4; ++k) {
-              const auto h = static_cast<std::int32_t>(4 * q) + k;
-              if (t_.twin[static_cast<std::size_t>(h)] > h && swap_hopeful(h)) bits |= static_cast<std::uint8_t>(4 << k);
+      if (first_tests) {
+        // In 64-quad words: a chunk also writes its words of the todo bits,
+        // which then hold the hopeful candidates only (see touched()), so the
+        // pass walks those instead of every quad and half-edge.
+        const std::size_t words = (nq + 63) / 64;
+        for_chunks(words, chunks, [&](std::size_t wb, std::size_t we, std::size_t) {
+          for (std::size_t w = wb; w < we; ++w) {
+            std::uint64_t collapse_word = 0, swap_words[4] = {0, 0, 0, 0};
+            for (std::size_t q = 64 * w; q < std::min(nq, 64 * w + 64); ++q) {
+              if (t_.dead[q]) continue;
+              std::uint8_t bits = 0;
+              for (int k = 0; k < 2; ++k)
+                if (collapse_hopeful(static_cast<std::int32_t>(q), k)) bits |= static_cast<std::uint8_t>(1 << k);
+              for (int k = 0; k < 4; ++k) {
+                const auto h = static_cast<std::int32_t>(4 * q) + k;
+                if (t_.twin[static_cast<std::size_t>(h)] > h && swap_hopeful(h)) {
+                  bits |= static_cast<std::uint8_t>(4 << k);
+                  const auto hu = static_cast<std::size_t>(h);
+                  swap_words[(hu >> 6) - 4 * w] |= std::uint64_t{1} << (hu & 63);
+                }
+              }
+              if (bits & 3) collapse_word |= std::uint64_t{1} << (q & 63);
+              hopeful[q] = bits;
             }
-            hopeful[q] = bits;
+            todo_collapse_[w] = collapse_word;
+            for (std::size_t i = 0; i < 4 && 4 * w + i < todo_swap_.size(); ++i) todo_swap_[4 * w + i] = swap_words[i];
           }
         });
+      }
       auto hopeless = [&](std::size_t q, int bit) { return first_tests && !(hopeful[q] & (1 << bit)); };
       each_marked(todo_collapse_, nq, [&](std::size_t q) {
         for (int k = 0; k < 2; ++k) {
@@ -204,7 +227,13 @@ class Cleanup {
           const std::int32_t tw = t_.twin[static_cast<std::size_t>(4 * q + k)];
           if (tw < 0) continue;
           mark(todo_swap_, static_cast<std::size_t>(tw));
-          if (hopeful_) (*hopeful_)[static_cast<std::size_t>(tw >> 2)] = 0xff;
+          if (hopeful_) {
+            // Every candidate of the edge neighbour, as with all todo bits set.
+            const std::int32_t nb = tw >> 2;
+            (*hopeful_)[static_cast<std::size_t>(nb)] = 0xff;
+            mark(todo_collapse_, static_cast<std::size_t>(nb));
+            for (int j = 0; j < 4; ++j) mark(todo_swap_, static_cast<std::size_t>(4 * nb + j));
+          }
         }
       }
     };
