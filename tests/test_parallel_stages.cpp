@@ -280,6 +280,36 @@ TEST(ParallelSplitting, TheMeshDependsOnTheNodeIdsOnlyThroughTheirOrder) {
 }
 
 
+// The clean-up's first pass with threads walks only the candidates its
+// parallel first tests find hopeful (and those an accepted move re-opens):
+// on a mesh above two ranges of quads that needs many moves, the same moves
+// and the same mesh for one, two and three threads.
+TEST(ParallelCleanup, TheSameMovesAndMeshForOneTwoAndThreeThreads) {
+  const Domain d = holes_domain(4, 6, 160, 500);
+  WorkMesh base;
+  const PreparedDomain prep = prepare_domain(d, base, 1);
+  MeshOptions o;
+  o.threads = 1;
+  split_all(prep.loops, base, o, prep.diagonal);
+  ASSERT_GT(base.quads.size(), 100000u);  // two ranges of first tests at two threads, three at three
+  WorkMesh one = base;
+  const CleanupStats s1 = topological_cleanup(one, 3, -2.0, {}, 1);
+  EXPECT_GT(s1.collapses + s1.swaps + s1.removals, 300u);
+  EXPECT_GT(s1.passes, 1);
+  for (int threads : {2, 3}) {
+    WorkMesh w = base;
+    const CleanupStats s = topological_cleanup(w, 3, -2.0, {}, threads);
+    EXPECT_EQ(s.collapses, s1.collapses) << threads;
+    EXPECT_EQ(s.swaps, s1.swaps) << threads;
+    EXPECT_EQ(s.removals, s1.removals) << threads;
+    EXPECT_EQ(s.passes, s1.passes) << threads;
+    ASSERT_EQ(w.size(), one.size()) << threads;
+    EXPECT_EQ(std::memcmp(w.pts.data(), one.pts.data(), w.pts.size() * sizeof(Point)), 0) << threads;
+    EXPECT_EQ(w.quads, one.quads) << threads;
+    EXPECT_EQ(w.valence, one.valence) << threads;
+  }
+}
+
 // A quality stage that reports no move leaves the mesh bit for bit as it
 // was (src/smooth/quality_stages.cpp then reports the minimum before as the
 // one after, without a pass over every quad): here a clean-up that still
