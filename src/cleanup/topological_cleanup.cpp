@@ -119,6 +119,16 @@ class Cleanup {
             for (std::size_t i = 0; i < 4 && 4 * w + i < todo_swap_.size(); ++i) todo_swap_[4 * w + i] = swap_words[i];
           }
         });
+        // Likewise the node removals: a node's valence and corner change
+        // only in a move that stamps it (and so marks it again).
+        for_chunks(todo_remove_.size(), chunks, [&](std::size_t wb, std::size_t we, std::size_t) {
+          for (std::size_t w = wb; w < we; ++w) {
+            std::uint64_t word = 0;
+            for (std::size_t v = 64 * w; v < std::min(static_cast<std::size_t>(nv), 64 * w + 64); ++v)
+              if (t_.free[v] && t_.valence[v] == 3 && t_.corner[v] >= 0) word |= std::uint64_t{1} << (v & 63);
+            todo_remove_[w] = word;
+          }
+        });
       }
       auto hopeless = [&](std::size_t q, int bit) { return first_tests && !(hopeful[q] & (1 << bit)); };
       each_marked(todo_collapse_, nq, [&](std::size_t q) {
