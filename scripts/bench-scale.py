@@ -279,6 +279,7 @@ KEPT_SECTIONS = (
     "## Mapped patches",
     "## Two threads (session 6)",
     "## Session 7 (branch perf7)",
+    "## Session 7b (branch perf7b)",
 )
 
 
