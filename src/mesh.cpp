@@ -170,6 +170,13 @@ QuadMesh mesh_scaled(const Domain& domain, const MeshOptions& options) {
   const auto t0 = Clock::now();
   detail::WorkMesh work;
   const detail::PreparedDomain prep = detail::prepare_domain(domain, work, options.threads);
+  {  // the clean-up keeps these edges and may rotate other chords between input nodes
+    std::vector<std::uint64_t> keys;
+    keys.reserve(prep.boundary_edges.size() + prep.leader_edges.size());
+    for (const auto* edges : {&prep.boundary_edges, &prep.leader_edges})
+      for (const TaggedEdge& e : *edges) keys.push_back(detail::WorkMesh::edge_key(e.a, e.b));
+    work.set_input_edges(std::move(keys));
+  }
   const double estimate = check_quad_estimate(prep, work, options);
   // The split variants need the work mesh as it was before splitting; it is
   // kept only where they may apply (a small copy: input nodes only).

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <vector>
 
 #include "cleanup/boundary_fan.hpp"
@@ -97,6 +98,33 @@ TEST(BoundaryFanGuard, EdgeBetweenTwoInputNodesStays) {
   EXPECT_EQ(s.candidates, 1u);
   EXPECT_EQ(s.moves, 0u);
   EXPECT_EQ(w.quads, quads);
+}
+
+// With the input's edges recorded (as the pipeline does) only those stay:
+// p-q between two input nodes rotates when it is a chord, never when it is
+// a leader edge.
+TEST(BoundaryFanGuard, RecordedLeaderStaysChordRotates) {
+  for (const bool leader : {true, false}) {
+    WorkMesh w = hexagon({0.0, 1.6});
+    w.fixed[4] = 1;  // q
+    std::vector<std::uint64_t> input = {WorkMesh::edge_key(0, 1), WorkMesh::edge_key(1, 2), WorkMesh::edge_key(5, 0)};
+    if (leader) input.push_back(WorkMesh::edge_key(1, 4));
+    w.set_input_edges(input);
+    EXPECT_EQ(w.input_edge(1, 4), leader);
+    EXPECT_TRUE(w.input_edge(0, 1));
+    EXPECT_FALSE(w.input_edge(1, 3));  // y is free: never an input edge
+    const std::vector<Quad> quads = w.quads;
+    const BoundaryFanStats s = boundary_fans(w);
+    EXPECT_EQ(s.candidates, 1u);
+    if (leader) {
+      EXPECT_EQ(s.moves, 0u);
+      EXPECT_EQ(w.quads, quads);
+    } else {
+      EXPECT_EQ(s.moves, 1u);
+      EXPECT_EQ(quads_at(w, 0), 2);
+      EXPECT_GT(min_quality(w), 0.5);
+    }
+  }
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <set>
 #include <string>
 #include <utility>
@@ -122,6 +123,30 @@ TEST(FlatVertexInsertGuard, EdgeBetweenTwoInputNodesStays) {
   EXPECT_EQ(s.moves, 0u);
   EXPECT_EQ(w.quads, quads);
   EXPECT_EQ(w.size(), 6u);
+}
+
+// With the input's edges recorded the chord p-q between two input nodes may
+// go; recorded as a leader edge it stays.
+TEST(FlatVertexInsertGuard, RecordedLeaderStaysChordIsRemoved) {
+  for (const bool leader : {true, false}) {
+    WorkMesh w = hexagon();
+    w.fixed[4] = 1;  // q
+    std::vector<std::uint64_t> input = {WorkMesh::edge_key(0, 1), WorkMesh::edge_key(1, 2), WorkMesh::edge_key(5, 0)};
+    if (leader) input.push_back(WorkMesh::edge_key(4, 1));
+    w.set_input_edges(input);
+    const std::vector<Quad> quads = w.quads;
+    const FlatInsertStats s = insert_at_flat_vertices(w);
+    EXPECT_EQ(s.candidates, 1u);
+    if (leader) {
+      EXPECT_EQ(s.moves, 0u);
+      EXPECT_EQ(w.quads, quads);
+      EXPECT_EQ(w.size(), 6u);
+    } else {
+      EXPECT_GE(s.moves, 1u);
+      EXPECT_EQ(quads_at(w, 0), 2);
+      EXPECT_TRUE(conforming(w));
+    }
+  }
 }
 
 // The new node has three quads, all its edges inner ones: an irregular

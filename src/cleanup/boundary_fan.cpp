@@ -41,8 +41,8 @@ class Fans {
       const int k1 = side, k2 = tw & 3;
       const Quad Q1 = t_.work.quads[q1], Q2 = t_.work.quads[q2];
       const NodeId a = Q1[k1], bb = Q1[(k1 + 1) & 3];
-      // Both ends input nodes: it may be a leader edge, which must stay (stress leaders seed 2004).
-      if (t_.work.fixed[a] && t_.work.fixed[bb]) continue;
+      // An input edge (a leader: stress leaders seed 2004) must stay; other chords between input nodes may rotate.
+      if (t_.work.input_edge(a, bb)) continue;
       const std::array<NodeId, 6> H = {bb, Q1[(k1 + 2) & 3], Q1[(k1 + 3) & 3], a, Q2[(k2 + 2) & 3], Q2[(k2 + 3) & 3]};
       bool distinct = true;
       for (int i = 0; i < 6; ++i)

@@ -231,8 +231,8 @@ class Inserter {
     for (int i = 0; i < 6; ++i)
       for (int j = i + 1; j < 6; ++j)
         if (H[i] == H[j]) return false;
-    // The removed edge may be a leader's if both its ends are input nodes: it stays.
-    if (w_.fixed[e0] && w_.fixed[e1]) return false;
+    // An input edge (a leader) is never removed; a chord between two input nodes may be.
+    if (w_.input_edge(e0, e1)) return false;
     // The losing node keeps a quad (an interior one keeps three).
     const std::size_t has = inc(lose).size();
     if (has < 2 || (interior(lose) && has < 4)) return false;

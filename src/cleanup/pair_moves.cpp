@@ -126,7 +126,9 @@ class PairMoves {
   // The topological rules of a single rotation (topological_cleanup.cpp, try_swap).
   bool allowed(const Rotation& r) {
     if (interior_only_ && !(t_.free[r.a] && t_.free[r.b] && t_.free[r.x] && t_.free[r.y])) return false;
-    if (t_.work.fixed[r.a] && t_.work.fixed[r.b]) return false;  // may be a leader edge
+    // No edge between two input nodes, even a chord that is no input edge:
+    // allowing chords here lowered ec_earcut_text's minimum (0.248 -> 0.149).
+    if (t_.work.fixed[r.a] && t_.work.fixed[r.b]) return false;
     if (!may_lose(r.a) || !may_lose(r.b)) return false;
     if (t_.corner[r.x] < 0 || t_.corner[r.y] < 0) return false;
     // No free node above valence 5: its quads could not all be good (7 quads: mean angle 51 degrees).

@@ -513,8 +513,8 @@ class Cleanup {
     const Quad &Q1 = p.Q1, &Q2 = p.Q2;
     const int k1 = p.k1, k2 = p.k2;
     const NodeId a = p.a = Q1[k1], b = p.b = Q1[(k1 + 1) % 4];
-    // Both ends input nodes: it may be a leader edge, which must stay.
-    if (t_.work.fixed[a] && t_.work.fixed[b]) return false;
+    // An input edge (a leader) must stay; a chord between two input nodes may rotate.
+    if (t_.work.input_edge(a, b)) return false;
     if (!may_lose(a) || !may_lose(b)) return false;
     p.H = {b, Q1[(k1 + 2) % 4], Q1[(k1 + 3) % 4], a, Q2[(k2 + 2) % 4], Q2[(k2 + 3) % 4]};
     for (NodeId v : p.H) p.at_boundary = p.at_boundary || !t_.free[v];
@@ -587,7 +587,12 @@ class Cleanup {
       t_.set_valence(y, t_.valence[y] + 1);
       relax(hex_free.data(), nfree);
       auto after_move = [&]() { return worst_near(hex_free.data(), nfree, q1, q2); };
+      // A chord between two input nodes (not an input edge) rotates only for a
+      // clear gain in worst quality: on the cost gain alone gmsh_transformador's
+      // optimized minimum dropped (0.5426 -> 0.5389).
+      const bool chord = t_.work.fixed[a] && t_.work.fixed[b];
       auto ok_now = [&](double after) {
+        if (chord && !(after >= before + kSwapGain)) return false;
         if (rescue_only) return after > 0.0 && after >= before + kSwapGain && after >= std::min(kRescueBelow, before + 0.2);
         if (gain > 0.0) return accept(before, after);
         if (gain == 0.0 && !at_boundary) return after > 0.0 && after >= before + kSwapGain;

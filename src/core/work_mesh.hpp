@@ -44,7 +44,28 @@ struct WorkMesh {
   /// The domain's size sources (wanted edge lengths inside the domain).
   std::vector<SizeSource> size_sources;
 
+  /// The input's edges (loop and leader edges) as edge_key values, sorted:
+  /// they must stay mesh edges, so no clean-up move removes one. With
+  /// input_edges_known false (a mesh built by hand, without a domain) every
+  /// edge between two input nodes counts as one.
+  std::vector<std::uint64_t> input_edges;
+  bool input_edges_known = false;
+
   bool good_quad(NodeId a, NodeId b, NodeId c, NodeId d) const;
+
+  static std::uint64_t edge_key(NodeId a, NodeId b) {
+    const auto lo = static_cast<std::uint32_t>(a < b ? a : b), hi = static_cast<std::uint32_t>(a < b ? b : a);
+    return (std::uint64_t{lo} << 32) | hi;
+  }
+  /// Records the input edges (keys in any order, repeats allowed).
+  void set_input_edges(std::vector<std::uint64_t> keys);
+  /// True if a-b is (or, not recorded, may be) an input edge: a move may not
+  /// remove it. An edge with a free end never is; a chord between two input
+  /// nodes that is not an input edge (a bridge, a split line) is not either.
+  bool input_edge(NodeId a, NodeId b) const {
+    return fixed[a] && fixed[b] && (!input_edges_known || recorded_input_edge(a, b));
+  }
+  bool recorded_input_edge(NodeId a, NodeId b) const;
 
   NodeId add_node(const Point& p, double h, bool is_fixed, int ideal) {
     pts.push_back(p);
