@@ -560,6 +560,8 @@ class Cleanup {
     for (NodeId v : H)
       if (usable(v)) hex_free[nfree++] = v;
     double before = -2.0;
+    const bool chord = t_.work.fixed[a] && t_.work.fixed[b];
+    auto over_full = [&](NodeId v) { return static_cast<float>(t_.valence[v]) > t_.wanted[v] + 1.5f; };
     for (int s = 1; s <= 2; ++s) {
       const NodeId x = H[s], y = H[s + 3];
       const double gain = gains[s];
@@ -571,6 +573,11 @@ class Cleanup {
       // Never more irregular interior nodes, except by one to lift a bad quad at the boundary.
       const bool rescue_only = more_irregular > 0 || gain < 0.0;
       if (more_irregular > 1 || (rescue_only && !at_boundary)) continue;
+      // A chord between two input nodes (no input edge) rotates only to take a
+      // quad from an input node with two or more too many (gmsh_foil_bernhard's
+      // V180/4). With one too many, tests/data/quality/hook_bar.poly's bar lost
+      // its ring variant (min SJ 0.49 -> 0.38).
+      if (chord && !over_full(a) && !over_full(b)) continue;
       if (gain < 0.0 && !(at_boundary && gain >= -kRescueCost)) continue;
       if (gain == 0.0 && !at_boundary && !(t_.free[x] && t_.free[y])) continue;
       if (t_.work.fixed[x] && t_.work.fixed[y]) continue;  // keep input nodes' edges to the interior
@@ -587,10 +594,8 @@ class Cleanup {
       t_.set_valence(y, t_.valence[y] + 1);
       relax(hex_free.data(), nfree);
       auto after_move = [&]() { return worst_near(hex_free.data(), nfree, q1, q2); };
-      // A chord between two input nodes (not an input edge) rotates only for a
-      // clear gain in worst quality: on the cost gain alone gmsh_transformador's
-      // optimized minimum dropped (0.5426 -> 0.5389).
-      const bool chord = t_.work.fixed[a] && t_.work.fixed[b];
+      // And only for a clear gain in worst quality: on the cost gain alone
+      // gmsh_transformador's optimized minimum dropped (0.5426 -> 0.5389).
       auto ok_now = [&](double after) {
         if (chord && !(after >= before + kSwapGain)) return false;
         if (rescue_only) return after > 0.0 && after >= before + kSwapGain && after >= std::min(kRescueBelow, before + 0.2);
