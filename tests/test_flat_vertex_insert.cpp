@@ -199,5 +199,28 @@ TEST(FlatVertexInsert, LensVertexGetsASecondQuadEndToEnd) {
   }
 }
 
+// A graded ellipse of our own (tests/data/quality/graded_ellipse.poly):
+// flat input vertices with too many quads whose chords to other input nodes
+// the clean-up's swaps could not rotate while every edge between two input
+// nodes counted as a possible leader edge. With the input's edges recorded
+// (WorkMesh::input_edges) they may: min SJ 0.256 -> 0.367 and quads below
+// 0.5 10 -> 4 (0.316 and 7 without the split variants), the same mesh with 2 threads.
+TEST(InputEdges, GradedEllipseChordsRotateEndToEnd) {
+  const Domain d = quadsplit::read_poly(std::string(QUADSPLIT_TEST_DATA) + "/quality/graded_ellipse.poly");
+  for (const bool variants : {false, true}) {
+    MeshOptions o;
+    o.threads = 1;
+    o.split_variants = variants;
+    const QuadMesh m = quadsplit::mesh(d, o);
+    EXPECT_TRUE(quadsplit::check_mesh(m, d).ok());
+    EXPECT_GE(quadsplit::summarize_quality(m).min_scaled_jacobian, variants ? 0.35 : 0.3) << variants;
+    o.threads = 2;
+    const QuadMesh two = quadsplit::mesh(d, o);
+    EXPECT_EQ(two.quads, m.quads);
+    ASSERT_EQ(two.nodes.size(), m.nodes.size());
+    for (std::size_t i = 0; i < m.nodes.size(); ++i) EXPECT_TRUE(two.nodes[i] == m.nodes[i]);
+  }
+}
+
 }  // namespace
 }  // namespace quadsplit::detail

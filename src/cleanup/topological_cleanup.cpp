@@ -561,6 +561,10 @@ class Cleanup {
       if (usable(v)) hex_free[nfree++] = v;
     double before = -2.0;
     const bool chord = t_.work.fixed[a] && t_.work.fixed[b];
+    // A chord between two input nodes (no input edge) rotates only to lift a
+    // quad below 0.5: otherwise 2 more of 120 generated domains ended with a
+    // lower minimum (a less irregular default split beat a better variant).
+    if (chord && !(std::min(quality(Q1), quality(Q2)) < kRescueBelow)) return false;
     auto over_full = [&](NodeId v) { return static_cast<float>(t_.valence[v]) > t_.wanted[v] + 1.5f; };
     for (int s = 1; s <= 2; ++s) {
       const NodeId x = H[s], y = H[s + 3];
