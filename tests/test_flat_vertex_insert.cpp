@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <set>
 #include <string>
 #include <utility>
@@ -124,6 +125,30 @@ TEST(FlatVertexInsertGuard, EdgeBetweenTwoInputNodesStays) {
   EXPECT_EQ(w.size(), 6u);
 }
 
+// With the input's edges recorded the chord p-q between two input nodes may
+// go; recorded as a leader edge it stays.
+TEST(FlatVertexInsertGuard, RecordedLeaderStaysChordIsRemoved) {
+  for (const bool leader : {true, false}) {
+    WorkMesh w = hexagon();
+    w.fixed[4] = 1;  // q
+    std::vector<std::uint64_t> input = {WorkMesh::edge_key(0, 1), WorkMesh::edge_key(1, 2), WorkMesh::edge_key(5, 0)};
+    if (leader) input.push_back(WorkMesh::edge_key(4, 1));
+    w.set_input_edges(input);
+    const std::vector<Quad> quads = w.quads;
+    const FlatInsertStats s = insert_at_flat_vertices(w);
+    EXPECT_EQ(s.candidates, 1u);
+    if (leader) {
+      EXPECT_EQ(s.moves, 0u);
+      EXPECT_EQ(w.quads, quads);
+      EXPECT_EQ(w.size(), 6u);
+    } else {
+      EXPECT_GE(s.moves, 1u);
+      EXPECT_EQ(quads_at(w, 0), 2);
+      EXPECT_TRUE(conforming(w));
+    }
+  }
+}
+
 // The new node has three quads, all its edges inner ones: an irregular
 // interior node. With none allowed the insertion is refused and the mesh
 // restored exactly (quads, nodes, points).
@@ -166,6 +191,29 @@ TEST(FlatVertexInsert, LensVertexGetsASecondQuadEndToEnd) {
     if (!variants) {
       EXPECT_TRUE(inserted);
     }
+    o.threads = 2;
+    const QuadMesh two = quadsplit::mesh(d, o);
+    EXPECT_EQ(two.quads, m.quads);
+    ASSERT_EQ(two.nodes.size(), m.nodes.size());
+    for (std::size_t i = 0; i < m.nodes.size(); ++i) EXPECT_TRUE(two.nodes[i] == m.nodes[i]);
+  }
+}
+
+// A graded ellipse of our own (tests/data/quality/graded_ellipse.poly):
+// flat input vertices with too many quads whose chords to other input nodes
+// the clean-up's swaps could not rotate while every edge between two input
+// nodes counted as a possible leader edge. With the input's edges recorded
+// (WorkMesh::input_edges) they may: min SJ 0.256 -> 0.367 and quads below
+// 0.5 10 -> 4 (0.316 and 7 without the split variants), the same mesh with 2 threads.
+TEST(InputEdges, GradedEllipseChordsRotateEndToEnd) {
+  const Domain d = quadsplit::read_poly(std::string(QUADSPLIT_TEST_DATA) + "/quality/graded_ellipse.poly");
+  for (const bool variants : {false, true}) {
+    MeshOptions o;
+    o.threads = 1;
+    o.split_variants = variants;
+    const QuadMesh m = quadsplit::mesh(d, o);
+    EXPECT_TRUE(quadsplit::check_mesh(m, d).ok());
+    EXPECT_GE(quadsplit::summarize_quality(m).min_scaled_jacobian, variants ? 0.35 : 0.3) << variants;
     o.threads = 2;
     const QuadMesh two = quadsplit::mesh(d, o);
     EXPECT_EQ(two.quads, m.quads);

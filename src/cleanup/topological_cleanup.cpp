@@ -552,8 +552,8 @@ class Cleanup {
     const Quad &Q1 = p.Q1, &Q2 = p.Q2;
     const int k1 = p.k1, k2 = p.k2;
     const NodeId a = p.a = Q1[k1], b = p.b = Q1[(k1 + 1) % 4];
-    // Both ends input nodes: it may be a leader edge, which must stay.
-    if (t_.work.fixed[a] && t_.work.fixed[b]) return false;
+    // An input edge (a leader) must stay; a chord between two input nodes may rotate.
+    if (t_.work.input_edge(a, b)) return false;
     if (!may_lose(a) || !may_lose(b)) return false;
     p.H = {b, Q1[(k1 + 2) % 4], Q1[(k1 + 3) % 4], a, Q2[(k2 + 2) % 4], Q2[(k2 + 3) % 4]};
     for (NodeId v : p.H) p.at_boundary = p.at_boundary || !t_.free[v];
@@ -599,6 +599,12 @@ class Cleanup {
     for (NodeId v : H)
       if (usable(v)) hex_free[nfree++] = v;
     double before = -2.0;
+    const bool chord = t_.work.fixed[a] && t_.work.fixed[b];
+    // A chord between two input nodes (no input edge) rotates only to lift a
+    // quad below 0.5: otherwise 2 more of 120 generated domains ended with a
+    // lower minimum (a less irregular default split beat a better variant).
+    if (chord && !(std::min(quality(Q1), quality(Q2)) < kRescueBelow)) return false;
+    auto over_full = [&](NodeId v) { return static_cast<float>(t_.valence[v]) > t_.wanted[v] + 1.5f; };
     for (int s = 1; s <= 2; ++s) {
       const NodeId x = H[s], y = H[s + 3];
       const double gain = gains[s];
@@ -610,6 +616,11 @@ class Cleanup {
       // Never more irregular interior nodes, except by one to lift a bad quad at the boundary.
       const bool rescue_only = more_irregular > 0 || gain < 0.0;
       if (more_irregular > 1 || (rescue_only && !at_boundary)) continue;
+      // A chord between two input nodes (no input edge) rotates only to take a
+      // quad from an input node with two or more too many (gmsh_foil_bernhard's
+      // V180/4). With one too many, tests/data/quality/hook_bar.poly's bar lost
+      // its ring variant (min SJ 0.49 -> 0.38).
+      if (chord && !over_full(a) && !over_full(b)) continue;
       if (gain < 0.0 && !(at_boundary && gain >= -kRescueCost)) continue;
       if (gain == 0.0 && !at_boundary && !(t_.free[x] && t_.free[y])) continue;
       if (t_.work.fixed[x] && t_.work.fixed[y]) continue;  // keep input nodes' edges to the interior
@@ -626,7 +637,10 @@ class Cleanup {
       t_.set_valence(y, t_.valence[y] + 1);
       relax(hex_free.data(), nfree);
       auto after_move = [&]() { return worst_near(hex_free.data(), nfree, q1, q2); };
+      // And only for a clear gain in worst quality: on the cost gain alone
+      // gmsh_transformador's optimized minimum dropped (0.5426 -> 0.5389).
       auto ok_now = [&](double after) {
+        if (chord && !(after >= before + kSwapGain)) return false;
         if (rescue_only) return after > 0.0 && after >= before + kSwapGain && after >= std::min(kRescueBelow, before + 0.2);
         if (gain > 0.0) return accept(before, after);
         if (gain == 0.0 && !at_boundary) return after > 0.0 && after >= before + kSwapGain;
