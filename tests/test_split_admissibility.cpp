@@ -164,6 +164,46 @@ TEST(SplitAdmissibility, CoarseLineKeepsAwayFromAFineSide) {
   EXPECT_TRUE(split_line_admissible(r, interior_angles(r), 2, 8, 1, kGradedAdmissibility));
 }
 
+// A line with more than 4 nodes is graded only against nodes closer than
+// 3 of their edges. A 24 x 4 box with a fine bottom (edges 0.5): the line
+// 1.6 above it with 5 nodes (spacing 4, above 3 x 0.5 and 0.5 + 2 x 1.6)
+// is admitted, 1.0 above it refused; with 4 nodes (a short coarse chord,
+// spacing 4.8) the far bottom still counts. Refusing long lines for a fine
+// coast further away graded jig_us48's whole interior down (2.2x quads).
+TEST(SplitAdmissibility, LongLinesIgnoreFarFineNodes) {
+  auto box = [](double y) {
+    std::vector<Point> p;
+    for (int k = 0; k < 48; ++k) p.push_back({0.5 * k, 0});
+    p.push_back({24, 0});
+    p.push_back({24, y});  // 49
+    for (int x = 24; x >= 0; x -= 2) p.push_back({static_cast<double>(x), 4});
+    p.push_back({0, y});  // 63
+    return p;
+  };
+  const std::vector<Point> far = box(1.6), near = box(1.0);
+  ASSERT_EQ(far.size(), 64u);
+  EXPECT_TRUE(split_line_admissible(far, interior_angles(far), 49, 63, 5, kGradedAdmissibility));
+  EXPECT_FALSE(split_line_admissible(far, interior_angles(far), 49, 63, 4, kGradedAdmissibility));
+  EXPECT_TRUE(split_line_admissible(far, interior_angles(far), 49, 63, 4));
+  EXPECT_FALSE(split_line_admissible(near, interior_angles(near), 49, 63, 5, kGradedAdmissibility));
+  EXPECT_TRUE(split_line_admissible(near, interior_angles(near), 49, 63, 5));
+}
+
+// The grading leaves loops of at most 12 nodes alone (the recursion's last
+// small loops have few lines left; refusing them gave gmsh_many_holes a
+// fan with a 9 degree corner). A 10 x 1 box with three fine bottom nodes
+// (edges 0.3): the chord without nodes at y = 0.5 is admitted in the
+// 9-node loop and refused in the same box with 13 nodes.
+TEST(SplitAdmissibility, GradingLeavesSmallLoopsAlone) {
+  const std::vector<Point> small = {{0, 0},  {4.7, 0}, {5, 0},  {5.3, 0}, {10, 0},
+                                    {10, 0.5}, {10, 1},  {0, 1}, {0, 0.5}};
+  EXPECT_TRUE(split_line_admissible(small, interior_angles(small), 5, 8, 0, kGradedAdmissibility));
+  const std::vector<Point> big = {{0, 0},   {4.1, 0}, {4.4, 0}, {4.7, 0}, {5, 0},  {5.3, 0}, {5.6, 0},
+                                  {5.9, 0}, {10, 0},  {10, 0.5}, {10, 1},  {0, 1}, {0, 0.5}};
+  EXPECT_FALSE(split_line_admissible(big, interior_angles(big), 9, 12, 0, kGradedAdmissibility));
+  EXPECT_TRUE(split_line_admissible(big, interior_angles(big), 9, 12, 0));
+}
+
 }  // namespace
 }  // namespace quadsplit::detail
 

@@ -18,6 +18,20 @@ constexpr double kMaxLocalSpacings = 3.0;
 // uniform size.
 constexpr double kGradingRatio = 3.0;
 constexpr double kGradingRatioNoNodes = 5.0;
+// Admissibility::grading acts only in loops of more than kGradingMinLoop
+// nodes, and on a line with more than kGradingFarMaxNodes nodes only at
+// passed nodes closer than kGradingReach of their edge lengths. Without
+// these limits the rule refused long lines of the first splits for one
+// fine node a few edges away (jig_us48: the interior graded down to the
+// coast, 1.18 -> 2.64 million quads), and in the recursion's last small
+// loops, where few lines are left, it sent the search to fans
+// (gmsh_many_holes: min SJ 0.364 -> 0.150). Short coarse chords keep the
+// full rule: they are the lines that pass a thin fine flap at 5-20 of its
+// edges (tests/data/quality/coarse_box_fine_flap.poly). docs/quality.md,
+// "Session 7b".
+constexpr int kGradingMinLoop = 12;
+constexpr int kGradingFarMaxNodes = 4;
+constexpr double kGradingReach = 3.0;
 
 double dist(const Point& u, const Point& v) { return std::hypot(u.x - v.x, u.y - v.y); }
 
@@ -81,7 +95,7 @@ bool split_line_admissible(std::span<const Point> p, std::span<const double> the
     const double local = std::min(edges * std::max(1.0, theta[k] / kPi), cap);
     const double d = distance_to_segment(q, pa, pb);
     if (d < rule.node_clearance * local) return false;
-    if (rule.grading > 0.0) {
+    if (rule.grading > 0.0 && n > kGradingMinLoop && (m <= kGradingFarMaxNodes || d < kGradingReach * edges)) {
       const double u = l2 > 0.0 ? std::clamp(((q.x - pa.x) * lx + (q.y - pa.y) * ly) / l2, 0.0, 1.0) : 0.5;
       const double h = (ha + (hb - ha) * u) * scale;
       if (h > ratio * edges && h > edges + rule.grading * d) return false;

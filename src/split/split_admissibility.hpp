@@ -43,7 +43,10 @@ struct Admissibility {
   /// many nodes on one side and few on the other, which the recursion
   /// filled with fans of lines ending at the few (p2t_kzer_za: an interior
   /// node with 19 quads, 598 quads outside 30-150 degrees; gmsh_wing's
-  /// flap: a node with 12).
+  /// flap: a node with 12). Only in loops of more than 12 nodes (in small
+  /// loops the refusals left only fans: gmsh_many_holes), and for a line
+  /// with more than 4 nodes only at nodes with d below 3 x e (refusing long
+  /// lines for a fine coast further away doubled jig_us48's quads).
   double grading = 0.0;
 };
 
