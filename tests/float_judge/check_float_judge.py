@@ -87,7 +87,7 @@ def check_mesh(cli):
     failures = 0
     with tempfile.TemporaryDirectory() as tmp:
         for name, loop, offset in [("comb_30_offset_1e6", comb(30, 6e-3, 0.5), (1e6, 1e6)),
-                                   ("comb_20_offset_2e6", comb(20, 1e-2, 0.3), (1e6, -2e6))]:
+                                   ("comb_20_offset_2e6", comb(20, 8e-3, 0.3), (1e6, -2e6))]:
             poly = os.path.join(tmp, name + ".poly")
             write_poly(poly, loop, offset)
             msh, msh_b, msh_2, rep = (os.path.join(tmp, name + s) for s in (".msh", ".b.msh", ".t2.msh", ".json"))
