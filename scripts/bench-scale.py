@@ -280,6 +280,7 @@ KEPT_SECTIONS = (
     "## Two threads (session 6)",
     "## Session 7 (branch perf7)",
     "## Session 7b (branch perf7b)",
+    "## Session 7, after all merges (main 186c0fe)",
 )
 
 
