@@ -16,22 +16,13 @@
 #include "quadsplit/quadsplit.hpp"
 #include "core/work_mesh.hpp"
 #include "smooth/ring_quality.hpp"
+#include "support/work_mesh_checks.hpp"
 
 namespace quadsplit::detail {
 namespace {
 
-double min_quality(const WorkMesh& w) {
-  double m = 2.0;
-  for (const Quad& q : w.quads)
-    m = std::min(m, checked_quad_quality(w.pts[q[0]], w.pts[q[1]], w.pts[q[2]], w.pts[q[3]], w.clearance));
-  return m;
-}
-
-int quads_at(const WorkMesh& w, NodeId v) {
-  int n = 0;
-  for (const Quad& q : w.quads) n += static_cast<int>(std::count(q.begin(), q.end(), v));
-  return n;
-}
+using quadsplit::testing::min_quality;
+using quadsplit::testing::quads_at;
 
 // A conforming mesh: no directed edge twice (two quads on one side of an edge,
 // or a quad folded over one) and every quad's four nodes distinct.

@@ -14,9 +14,12 @@
 #include "core/work_mesh.hpp"
 #include "smooth/ring_quality.hpp"
 #include "support/work_mesh_grid.hpp"
+#include "support/work_mesh_checks.hpp"
 
 namespace quadsplit::detail {
 namespace {
+
+using quadsplit::testing::min_quality;
 
 // Replaces the edge of half-edge h (between its quad and the twin's) by the
 // hexagon diagonal H[s] - H[s + 3], H = b, c, d, a, e, f as in the clean-up.
@@ -48,13 +51,6 @@ void settle(WorkMesh& w) {
     for (std::size_t v = 0; v < w.size(); ++v)
       if (!w.fixed[v] && count[v] > 0) w.pts[v] = {sum[v].x / count[v], sum[v].y / count[v]};
   }
-}
-
-double min_quality(const WorkMesh& w) {
-  double m = 2.0;
-  for (const Quad& q : w.quads)
-    m = std::min(m, checked_quad_quality(w.pts[q[0]], w.pts[q[1]], w.pts[q[2]], w.pts[q[3]], w.clearance));
-  return m;
 }
 
 // A 5 x 5 grid with two rotations made in it: three irregular interior

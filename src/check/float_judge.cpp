@@ -536,39 +536,47 @@ double float_quad_area(const std::array<Point, 4>& p) {
   return 0.5 * sum;
 }
 
-double float_corner_sj(const std::array<Point, 4>& p, int i) {
+namespace {
+
+// qmcheck's corner terms: e1 = next - p, e2 = prev - p, cr = e1x*e2y - e1y*e2x,
+// each product rounded on its own (this file is built without FMA).
+struct CornerTerms {
+  double e1x, e1y, e2x, e2y, cr;
+};
+
+CornerTerms corner_terms(const std::array<Point, 4>& p, int i) {
   const Point& c = p[static_cast<std::size_t>(i)];
   const Point& next = p[static_cast<std::size_t>((i + 1) % 4)];
   const Point& prev = p[static_cast<std::size_t>((i + 3) % 4)];
-  const double e1x = next.x - c.x, e1y = next.y - c.y;
-  const double e2x = prev.x - c.x, e2y = prev.y - c.y;
-  const double a = e1x * e2y;
-  const double b = e1y * e2x;
-  const double cr = a - b;
-  const double l1 = std::hypot(e1x, e1y);
-  const double l2 = std::hypot(e2x, e2y);
+  CornerTerms t{next.x - c.x, next.y - c.y, prev.x - c.x, prev.y - c.y, 0.0};
+  const double a = t.e1x * t.e2y;
+  const double b = t.e1y * t.e2x;
+  t.cr = a - b;
+  return t;
+}
+
+double corner_sj(const CornerTerms& t) {
+  const double l1 = std::hypot(t.e1x, t.e1y);
+  const double l2 = std::hypot(t.e2x, t.e2y);
   const double l = l1 * l2;
-  const double sj = cr / l;
+  const double sj = t.cr / l;
   return std::isfinite(sj) ? sj : -1.0;
 }
+
+}  // namespace
+
+double float_corner_sj(const std::array<Point, 4>& p, int i) { return corner_sj(corner_terms(p, i)); }
 
 bool float_quad_ok(const std::array<Point, 4>& p) {
   if (!(float_quad_area(p) > 0.0)) return false;
   for (int i = 0; i < 4; ++i) {
-    const Point& c = p[static_cast<std::size_t>(i)];
-    const Point& next = p[static_cast<std::size_t>((i + 1) % 4)];
-    const Point& prev = p[static_cast<std::size_t>((i + 3) % 4)];
-    const double e1x = next.x - c.x, e1y = next.y - c.y;
-    const double e2x = prev.x - c.x, e2y = prev.y - c.y;
-    const double a = e1x * e2y;
-    const double b = e1y * e2x;
-    const double cr = a - b;
-    if (!(cr > 0.0)) return false;
+    const CornerTerms t = corner_terms(p, i);
+    if (!(t.cr > 0.0)) return false;
     // Fast path: then hypot(e1) * hypot(e2) is positive, finite and at most
     // `bound`, so cr / it is positive without evaluating the hypots.
-    const double bound = (std::fabs(e1x) + std::fabs(e1y)) * (std::fabs(e2x) + std::fabs(e2y));
-    if (cr > 1e-280 && bound < 1e300 && cr > 1e-300 * bound) continue;
-    if (!(float_corner_sj(p, i) > 0.0)) return false;
+    const double bound = (std::fabs(t.e1x) + std::fabs(t.e1y)) * (std::fabs(t.e2x) + std::fabs(t.e2y));
+    if (t.cr > 1e-280 && bound < 1e300 && t.cr > 1e-300 * bound) continue;
+    if (!(corner_sj(t) > 0.0)) return false;
   }
   return true;
 }
