@@ -86,10 +86,11 @@ void fallback(const Walk& walk, WorkMesh& work, SplitStats& stats) {
 
 // Splits loops from `stack` (last first) into `work` until only quads are
 // left, except that loops for which set_aside(walk) is true go to
-// on_task(Pending&&) instead, in the order they are met.
+// on_task(Pending&&) instead, in the order they are met. A large loop's
+// split search scores its candidates on `search_threads` threads.
 template <class SetAside, class OnTask, class Between>
 void split_loops(std::vector<Pending>& stack, WorkMesh& work, const MeshOptions& options, double diagonal,
-                 SplitStats& stats, SetAside set_aside, OnTask on_task, Between between) {
+                 SplitStats& stats, int search_threads, SetAside set_aside, OnTask on_task, Between between) {
   for (;;) {
     between(std::as_const(stack));
     if (stack.empty()) break;
@@ -117,7 +118,8 @@ void split_loops(std::vector<Pending>& stack, WorkMesh& work, const MeshOptions&
       continue;
     }
     std::optional<SplitChoice> split;
-    if (item.depth < kMaxDepth) split = find_split(walk, work, options.weights, diagonal);
+    if (item.depth < kMaxDepth)
+      split = find_split(walk, work, options.weights, diagonal, SplitSearchMode::Fast, search_threads);
     if (!split) {
       fallback(walk, work, stats);
       continue;
@@ -233,7 +235,7 @@ TaskResult run_task(const TaskStart& start, const MeshOptions& options, double d
     r.local.size_sources = start.nodes.size_sources;
     std::vector<Pending> stack;
     stack.push_back({start.walk, start.depth});
-    split_loops(stack, r.local, options, diagonal, r.stats, [](const Walk&) { return false; }, [](Pending&&) {},
+    split_loops(stack, r.local, options, diagonal, r.stats, 1, [](const Walk&) { return false; }, [](Pending&&) {},
                 [](const std::vector<Pending>&) {});
   } catch (...) {
     r.error = std::current_exception();
@@ -426,7 +428,7 @@ SplitStats split_all_parallel(std::vector<Pending>& stack, WorkMesh& work, const
     // This thread splits the top level meanwhile: one worker fewer until then.
     for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
     split_loops(
-        stack, work, options, diagonal, stats, set_aside,
+        stack, work, options, diagonal, stats, threads, set_aside,
         [&](Pending&& t) {
           std::lock_guard<std::mutex> lock(mutex);
           waiting.push_back(jobs.size());
@@ -505,7 +507,7 @@ SplitStats split_all(std::vector<Walk> loops, WorkMesh& work, const MeshOptions&
   for (auto it = loops.rbegin(); it != loops.rend(); ++it) stack.push_back({std::move(*it), 0});
   const int threads = thread_count(options.threads, std::size_t{1} << 20);
   if (threads > 1) return split_all_parallel(stack, work, options, diagonal, set_aside, threads);
-  split_loops(stack, work, options, diagonal, stats, set_aside, [&](Pending&& t) { tasks.push_back(std::move(t)); },
+  split_loops(stack, work, options, diagonal, stats, 1, set_aside, [&](Pending&& t) { tasks.push_back(std::move(t)); },
               [](const std::vector<Pending>&) {});
   if (tasks.empty()) return stats;
 

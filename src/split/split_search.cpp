@@ -14,6 +14,7 @@
 #include "split/six_node.hpp"
 #include "split/split_admissibility.hpp"
 #include "split/split_cost.hpp"
+#include "smooth/parallel_ranges.hpp"
 #include "quadsplit/quality.hpp"
 
 namespace quadsplit::detail {
@@ -213,8 +214,9 @@ class CostMemo {
 
 class SplitSearch {
  public:
-  SplitSearch(const Walk& walk, const WorkMesh& work, const CostWeights& w, double diagonal)
-      : walk_(walk),
+  SplitSearch(const Walk& walk, const WorkMesh& work, const CostWeights& w, double diagonal, int threads)
+      : threads_(threads),
+        walk_(walk),
         work_(work),
         w_(w),
         diagonal_(diagonal),
@@ -275,11 +277,22 @@ class SplitSearch {
         if (auto m = validate(best[0].a, best[0].b)) return SplitChoice{best[0].a, best[0].b, *m, best[0].cost};
         rejected = best[0];
       }
-      best_candidates(keep, stride, cands);
-      std::sort(cands.begin(), cands.end());
-      for (const Scored& c : cands) {
-        if (stage <= 1 && c.a == rejected.a && c.b == rejected.b) continue;  // validated above, same rules
-        if (auto m = validate(c.a, c.b)) return SplitChoice{c.a, c.b, *m, c.cost};
+      const Scored skip = stage <= 1 ? rejected : Scored{0.0, -1, -1};  // validated above, same rules
+      if (stage == 0) {
+        best_candidates(keep, stride, cands);
+        if (auto c = first_valid(cands, skip)) return c;
+      } else {
+        // All candidates in order, found in rounds: the best k, whose bound
+        // prunes most pairs after a few, are the first k of the whole list;
+        // only if none of them is valid does the next round look further.
+        std::size_t from = 0;
+        for (std::size_t k = kFirstRound;; k *= kRoundGrowth) {
+          const bool all = k > kLastRound;
+          best_candidates(all ? keep : k, stride, cands);
+          if (auto c = first_valid(cands, skip, from)) return c;
+          if (all || cands.size() < k) break;
+          from = k;
+        }
       }
       if (stage == 0 && cands.size() < keep) ++pass;  // the first stage already saw them all
     }
@@ -326,40 +339,125 @@ class SplitSearch {
     return f;
   }
 
+  // The first of `cands` in ascending order (Scored's total order) that
+  // validates, other than `skip`. Usually one of the first few of a list
+  // of up to n^2/2: the list is put in order a slice at a time (the
+  // smallest 64 left, then 256, ...), which visits the same pairs in the
+  // same order as a full sort.
+  // `from` > 0: the first `from` in order were validated before and are
+  // passed over.
+  std::optional<SplitChoice> first_valid(std::vector<Scored>& cands, const Scored& skip, std::size_t from = 0) {
+    if (from >= cands.size()) return std::nullopt;
+    if (from > 0) std::nth_element(cands.begin(), cands.begin() + static_cast<std::ptrdiff_t>(from), cands.end());
+    std::size_t done = from, slice = 64;
+    while (done < cands.size()) {
+      const auto first = cands.begin() + static_cast<std::ptrdiff_t>(done);
+      const std::size_t end = cands.size() - done > slice ? done + slice : cands.size();
+      const auto last = cands.begin() + static_cast<std::ptrdiff_t>(end);
+      if (last != cands.end()) std::nth_element(first, last, cands.end());
+      std::sort(first, last);
+      for (auto it = first; it != last; ++it) {
+        if (it->a == skip.a && it->b == skip.b) continue;
+        if (auto m = validate(it->a, it->b)) return SplitChoice{it->a, it->b, *m, it->cost};
+      }
+      done = end;
+      slice *= 4;
+    }
+    return std::nullopt;
+  }
+
+  // Rounds of the unlimited passes: the best kFirstRound candidates, then
+  // kRoundGrowth times as many, ..., then all once beyond kLastRound.
+  static constexpr std::size_t kFirstRound = 256, kRoundGrowth = 16, kLastRound = 65536;
+
+  // Loops with at least this many nodes score their candidates on several
+  // threads (a thread costs about as much as a few thousand pairs).
+  static constexpr int kParallelNodes = 1024;
+
   // The best `keep` pairs (all of them if keep > 2^20) with ends on every
   // stride-th node (and every node close to the first end), into `all`
-  // (with a limit, from the worst of them to the best).
+  // (with a limit, from the worst of them to the best). The first ends are
+  // split into ranges scored on threads_ threads for a large loop: with a
+  // limit each range keeps its own best `keep` (the best of their union
+  // are the best overall), without one the ranges' pairs are appended in
+  // order; the same list for every thread count.
   void best_candidates(std::size_t keep, int stride, std::vector<Scored>& all) const {
+    const bool limited = keep <= (std::size_t{1} << 20);
     // Max-heap of the best `keep` (the std::priority_queue operations on a
     // buffer reused across searches).
     static thread_local std::vector<Scored> heap;
     heap.clear();
     all.clear();
-    const bool limited = keep <= (std::size_t{1} << 20);
-    auto score = [&](int a, int b) {
-      const bool bounded = limited && heap.size() == keep;
-      const double c = cost(a, b, bounded ? heap.front().cost : INFINITY);
-      if (!std::isfinite(c)) return;
-      const Scored s{c, a, b};
-      if (!limited) {
-        all.push_back(s);
-      } else if (heap.size() < keep) {
-        heap.push_back(s);
-        std::push_heap(heap.begin(), heap.end());
-      } else if (s < heap.front()) {
-        std::pop_heap(heap.begin(), heap.end());
-        heap.back() = s;
-        std::push_heap(heap.begin(), heap.end());
-      }
-    };
     // With a limit, the pairs that halve the walk (the usual best lines) go
     // first, so the bound prunes the rest early. The best `keep` do not
     // depend on the order: pairs are totally ordered and cost() scores a
     // pair in full unless it is worse than the bound.
     const int half = limited && stride == 1 && n_ >= 8 ? n_ / 2 : 0;
     for (int a = 0; a + half < n_ && half > 0; ++a)
-      if (!(a == 0 && a + half == n_ - 1)) score(a, a + half);
-    for (int a = 0; a < n_; a += stride) {
+      if (!(a == 0 && a + half == n_ - 1)) score_into(a, a + half, keep, limited, heap, all);
+    const std::size_t ends = static_cast<std::size_t>((n_ + stride - 1) / stride);
+    const std::size_t chunks = n_ >= kParallelNodes ? chunk_count(ends, threads_, 64) : 1;
+    if (chunks <= 1) {
+      score_range(0, n_, stride, half, keep, limited, heap, all);
+    } else {
+      // The first range starts from the halving pairs' heap; the ends are
+      // interleaved (range k takes every chunks-th end from k) so that the
+      // ranges have about the same number of pairs.
+      std::vector<std::vector<Scored>> heaps(chunks), lists(chunks);
+      heaps[0] = heap;
+      for_chunks(chunks, chunks, [&](std::size_t k, std::size_t, std::size_t) {
+        score_range(static_cast<int>(k) * stride, n_, stride * static_cast<int>(chunks), half, keep, limited, heaps[k],
+                    lists[k], stride);
+      });
+      if (limited) {
+        heap.clear();
+        for (const std::vector<Scored>& h : heaps)
+          for (const Scored& c : h) push_best(c, keep, heap);  // each pair is in one range's heap
+      } else {
+        std::size_t total = all.size();
+        for (const auto& l : lists) total += l.size();
+        all.reserve(total);
+        for (const auto& l : lists) all.insert(all.end(), l.begin(), l.end());
+      }
+    }
+    all.reserve(all.size() + heap.size());
+    while (!heap.empty()) {
+      std::pop_heap(heap.begin(), heap.end());
+      all.push_back(heap.back());
+      heap.pop_back();
+    }
+  }
+
+  // Adds s to the max-heap of the best `keep`.
+  static void push_best(const Scored& s, std::size_t keep, std::vector<Scored>& heap) {
+    if (heap.size() < keep) {
+      heap.push_back(s);
+      std::push_heap(heap.begin(), heap.end());
+    } else if (s < heap.front()) {
+      std::pop_heap(heap.begin(), heap.end());
+      heap.back() = s;
+      std::push_heap(heap.begin(), heap.end());
+    }
+  }
+
+  void score_into(int a, int b, std::size_t keep, bool limited, std::vector<Scored>& heap,
+                  std::vector<Scored>& all) const {
+    const bool bounded = limited && heap.size() == keep;
+    const double c = cost(a, b, bounded ? heap.front().cost : INFINITY);
+    if (!std::isfinite(c)) return;
+    if (!limited)
+      all.push_back(Scored{c, a, b});
+    else
+      push_best(Scored{c, a, b}, keep, heap);
+  }
+
+  // Scores the pairs of first ends a = a0, a0 + step, ... (second ends b on
+  // every `stride`-th node from a, every node close to a), but not those
+  // with b - a == half (scored first).
+  void score_range(int a0, int a_end, int step, int half, std::size_t keep, bool limited, std::vector<Scored>& heap,
+                   std::vector<Scored>& all, int stride = 0) const {
+    if (stride == 0) stride = step;
+    for (int a = a0; a < a_end; a += step) {
       // No pair from a can beat the bound if its structure term alone,
       // with the cheapest other end, does not (the same rounded terms as in
       // cost(), so nothing that cost() would keep is skipped).
@@ -370,14 +468,8 @@ class SplitSearch {
         if (a == 0 && b == n_ - 1) continue;
         if (b - a == half) continue;  // scored first
         if (!allow_corner_cuts_ && (b - a == 2 || n_ - (b - a) == 2)) continue;  // cost() would refuse it
-        score(a, b);
+        score_into(a, b, keep, limited, heap, all);
       }
-    }
-    all.reserve(all.size() + heap.size());
-    while (!heap.empty()) {
-      std::pop_heap(heap.begin(), heap.end());
-      all.push_back(heap.back());
-      heap.pop_back();
     }
   }
 
@@ -548,6 +640,7 @@ class SplitSearch {
     return m;
   }
 
+  int threads_ = 1;  // for the candidate scoring of large loops
   const Walk& walk_;
   const WorkMesh& work_;
   const CostWeights& w_;
@@ -583,8 +676,8 @@ int nodes_on_split(const WorkMesh& work, NodeId na, NodeId nb, int a, int b, int
 }
 
 std::optional<SplitChoice> find_split(const Walk& walk, const WorkMesh& work, const CostWeights& weights,
-                                      double diagonal, SplitSearchMode mode) {
-  return SplitSearch(walk, work, weights, diagonal).run(mode);
+                                      double diagonal, SplitSearchMode mode, int threads) {
+  return SplitSearch(walk, work, weights, diagonal, threads).run(mode);
 }
 
 }  // namespace quadsplit::detail

@@ -27,9 +27,12 @@ enum class SplitSearchMode { Fast, Exhaustive };
 /// cost, or nothing if no pair of nodes can be joined validly. Valid: the
 /// line starts into the region at both ends, touches no other edge, and
 /// both halves have an even node count >= 4, a 4-node half being a strictly
-/// convex quad and a 6-node half resolvable by the case table.
+/// convex quad and a 6-node half resolvable by the case table. A large
+/// walk's candidates are scored on up to `threads` threads (0 = every
+/// core); the line chosen is the same for every count.
 std::optional<SplitChoice> find_split(const Walk& walk, const WorkMesh& work, const CostWeights& weights,
-                                      double diagonal, SplitSearchMode mode = SplitSearchMode::Fast);
+                                      double diagonal, SplitSearchMode mode = SplitSearchMode::Fast,
+                                      int threads = 1);
 
 /// Number of interior nodes for a line between occurrences a and b of a walk
 /// of n nodes: close to what the end spacings ask for, with the parity that
