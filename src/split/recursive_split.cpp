@@ -347,18 +347,26 @@ int thread_count(int requested, std::size_t tasks) {
 // walk (only those splits change its nodes: a line ending on one adds to
 // its valence), from its walk's nodes as they are then. It meshes as it
 // would from the final state (the serial order); the results are merged in
-// task order, renumbered.
+// task order, renumbered. While a worker has nothing to do, the first task
+// not yet settled starts early, from its nodes as they are: when it settles,
+// its run is kept if its nodes are still the same, else it runs again.
 template <class SetAside>
 SplitStats split_all_parallel(std::vector<Pending>& stack, WorkMesh& work, const MeshOptions& options,
                               double diagonal, SetAside set_aside, int threads) {
-  struct Job {
-    Pending item;
+  // A run of a task from a start; a task may have two (early, then again).
+  struct Run {
     TaskStart start;
     std::optional<TaskResult> result;
   };
+  static constexpr std::size_t kNoRun = ~std::size_t{0};
+  struct Job {
+    Pending item;
+    std::size_t run = kNoRun;  // the run whose result it merges (this thread only)
+  };
   SplitStats stats;
   std::deque<Job> jobs;            // in task order (stable addresses as it grows)
-  std::vector<std::size_t> queue;  // jobs that may start, in the order they may
+  std::deque<Run> runs;            // in the order they are queued
+  std::vector<std::size_t> queue;  // runs that may start, in the order they may
   std::vector<std::size_t> waiting;  // jobs set aside whose walk may still change
   std::mutex mutex;
   std::condition_variable ready;
@@ -367,18 +375,18 @@ SplitStats split_all_parallel(std::vector<Pending>& stack, WorkMesh& work, const
   MeshPool meshes;
   auto worker = [&] {
     for (;;) {
-      Job* job = nullptr;
+      Run* run = nullptr;
       {
         std::unique_lock<std::mutex> lock(mutex);
         ready.wait(lock, [&] { return stop || taken < queue.size() || closed; });
         if (stop || taken >= queue.size()) return;
-        job = &jobs[queue[taken++]];
+        run = &runs[queue[taken++]];
       }
-      TaskResult r = run_task(job->start, options, diagonal, meshes);
+      TaskResult r = run_task(run->start, options, diagonal, meshes);
       compact(r, meshes);
       {
         std::lock_guard<std::mutex> lock(mutex);
-        job->result = std::move(r);
+        run->result = std::move(r);
       }
       ready.notify_all();
     }
@@ -397,12 +405,23 @@ SplitStats split_all_parallel(std::vector<Pending>& stack, WorkMesh& work, const
   };
   std::vector<std::uint32_t> on_stack;  // == epoch: the node is on a loop still to split
   std::uint32_t epoch = 0;
+  // A loop left on the stack that will be set aside changes no node (it is
+  // only moved to the tasks when its turn comes): only the others hold a
+  // task back, so most tasks start long before the top level ends.
+  auto queue_run = [&](Job& job) {  // from its walk's nodes as they are now
+    TaskStart start = task_start(job.item.walk, job.item.depth, work);
+    std::lock_guard<std::mutex> lock(mutex);
+    job.run = runs.size();
+    runs.push_back({std::move(start), std::nullopt});
+    queue.push_back(job.run);
+  };
   auto release = [&](const std::vector<Pending>& left) {
     if (waiting.empty()) return;
     ++epoch;
     on_stack.resize(work.size(), 0);
     for (const Pending& p : left)
-      for (NodeId v : p.walk) on_stack[v] = epoch;
+      if (!set_aside(p.walk))
+        for (NodeId v : p.walk) on_stack[v] = epoch;
     std::size_t kept = 0;
     for (std::size_t j : waiting) {
       bool settled = true;
@@ -415,13 +434,22 @@ SplitStats split_all_parallel(std::vector<Pending>& stack, WorkMesh& work, const
         waiting[kept++] = j;
         continue;
       }
-      TaskStart start = task_start(jobs[j].item.walk, jobs[j].item.depth, work);
-      std::lock_guard<std::mutex> lock(mutex);
-      jobs[j].start = std::move(start);
-      queue.push_back(j);
+      // (An early run's start is read by a worker only: compared here unchanged.)
+      if (jobs[j].run == kNoRun || !same_start(runs[jobs[j].run].start, work)) queue_run(jobs[j]);
     }
-    if (kept != waiting.size()) ready.notify_all();
     waiting.resize(kept);
+    bool idle;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      idle = taken == queue.size();
+    }
+    if (idle)
+      for (std::size_t j : waiting)
+        if (jobs[j].run == kNoRun) {
+          queue_run(jobs[j]);  // early
+          break;
+        }
+    ready.notify_all();
   };
   std::exception_ptr error;
   try {
@@ -432,7 +460,7 @@ SplitStats split_all_parallel(std::vector<Pending>& stack, WorkMesh& work, const
         [&](Pending&& t) {
           std::lock_guard<std::mutex> lock(mutex);
           waiting.push_back(jobs.size());
-          jobs.push_back({std::move(t), TaskStart{}, std::nullopt});
+          jobs.push_back({std::move(t), kNoRun});
         },
         release);
     if (jobs.empty()) {
@@ -448,19 +476,20 @@ SplitStats split_all_parallel(std::vector<Pending>& stack, WorkMesh& work, const
     // did change after all is run again (below) from the final state.
     std::vector<std::optional<TaskStart>> again(jobs.size());
     for (std::size_t i = 0; i < jobs.size(); ++i)
-      if (!same_start(jobs[i].start, work)) again[i] = task_start(jobs[i].item.walk, jobs[i].item.depth, work);
+      if (!same_start(runs[jobs[i].run].start, work)) again[i] = task_start(jobs[i].item.walk, jobs[i].item.depth, work);
     // Merge in task order as each is done.
     const std::size_t top = work.size();
     Expectation expect(jobs, [](const Job& j) -> const Walk& { return j.item.walk; });
     for (std::size_t i = 0; i < jobs.size(); ++i) {
       TaskResult r;
+      Run& run = runs[jobs[i].run];
       {
         std::unique_lock<std::mutex> lock(mutex);
-        ready.wait(lock, [&] { return jobs[i].result.has_value(); });
-        r = std::move(*jobs[i].result);
-        jobs[i].result.reset();
+        ready.wait(lock, [&] { return run.result.has_value(); });
+        r = std::move(*run.result);
+        run.result.reset();
       }
-      const TaskStart* start = &jobs[i].start;
+      const TaskStart* start = &run.start;
       if (again[i]) {
         if (!r.error && r.pooled) meshes.give(std::move(r.local));
         start = &*again[i];
@@ -468,7 +497,7 @@ SplitStats split_all_parallel(std::vector<Pending>& stack, WorkMesh& work, const
       }
       merge(r, *start, work, stats, meshes, expect.nodes, expect.quads);
       if (i == 0) expect.after_first(top, work);
-      jobs[i].start = TaskStart{};
+      run.start = TaskStart{};
       again[i].reset();
       std::vector<NodeId>().swap(jobs[i].item.walk);
     }
