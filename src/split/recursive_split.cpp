@@ -361,7 +361,8 @@ SplitStats split_all_parallel(std::vector<Pending>& stack, WorkMesh& work, const
   static constexpr std::size_t kNoRun = ~std::size_t{0};
   struct Job {
     Pending item;
-    std::size_t run = kNoRun;  // the run whose result it merges (this thread only)
+    std::size_t run = kNoRun;        // the run whose result it merges (this thread only)
+    std::size_t discarded = kNoRun;  // an early run from a start that changed after all
   };
   SplitStats stats;
   std::deque<Job> jobs;            // in task order (stable addresses as it grows)
@@ -435,7 +436,9 @@ SplitStats split_all_parallel(std::vector<Pending>& stack, WorkMesh& work, const
         continue;
       }
       // (An early run's start is read by a worker only: compared here unchanged.)
-      if (jobs[j].run == kNoRun || !same_start(runs[jobs[j].run].start, work)) queue_run(jobs[j]);
+      if (jobs[j].run != kNoRun && same_start(runs[jobs[j].run].start, work)) continue;
+      if (jobs[j].run != kNoRun) jobs[j].discarded = jobs[j].run;
+      queue_run(jobs[j]);
     }
     waiting.resize(kept);
     bool idle;
@@ -483,6 +486,17 @@ SplitStats split_all_parallel(std::vector<Pending>& stack, WorkMesh& work, const
     for (std::size_t i = 0; i < jobs.size(); ++i) {
       TaskResult r;
       Run& run = runs[jobs[i].run];
+      if (jobs[i].discarded != kNoRun) {  // queued before this one: done by now or soon
+        Run& old = runs[jobs[i].discarded];
+        std::optional<TaskResult> dropped;
+        {
+          std::unique_lock<std::mutex> lock(mutex);
+          ready.wait(lock, [&] { return old.result.has_value(); });
+          dropped = std::move(old.result);
+          old.result.reset();
+        }
+        old.start = TaskStart{};
+      }
       {
         std::unique_lock<std::mutex> lock(mutex);
         ready.wait(lock, [&] { return run.result.has_value(); });

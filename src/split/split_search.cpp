@@ -268,7 +268,18 @@ class SplitSearch {
       // the bound's pruning against re-running: the line chosen is the same.
       const std::size_t keep = stage == 0 ? 8 : std::size_t{1} << 30;
       const int stride = n_ > stride_cap_ ? (n_ + stride_cap_ - 1) / stride_cap_ : 1;
-      if (stage == 0) {
+      if (stage == 0 && n_ >= kParallelNodes) {
+        // A large loop gets here when the fast search found nothing valid:
+        // the cheapest alone is rarely valid then, and scoring the best 8 at
+        // once costs about as much as scoring the best one.
+        best_candidates(keep, stride, cands);
+        if (cands.empty()) {
+          ++pass;  // no candidate under these rules at all: skip stage 1
+          continue;
+        }
+        if (auto c = first_valid(cands, Scored{0.0, -1, -1})) return c;
+        rejected = *std::min_element(cands.begin(), cands.end());
+      } else if (stage == 0) {
         best_candidates(1, stride, best);
         if (best.empty()) {
           ++pass;  // no candidate under these rules at all: skip stage 1
@@ -276,12 +287,10 @@ class SplitSearch {
         }
         if (auto m = validate(best[0].a, best[0].b)) return SplitChoice{best[0].a, best[0].b, *m, best[0].cost};
         rejected = best[0];
-      }
-      const Scored skip = stage <= 1 ? rejected : Scored{0.0, -1, -1};  // validated above, same rules
-      if (stage == 0) {
         best_candidates(keep, stride, cands);
-        if (auto c = first_valid(cands, skip)) return c;
+        if (auto c = first_valid(cands, rejected)) return c;
       } else {
+        const Scored skip = stage == 1 ? rejected : Scored{0.0, -1, -1};  // validated above, same rules
         // All candidates in order, found in rounds: the best k, whose bound
         // prunes most pairs after a few, are the first k of the whole list;
         // only if none of them is valid does the next round look further.
