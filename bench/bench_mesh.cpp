@@ -2,8 +2,8 @@
 // smoothing, the invariant check, writing MSH) and of mesh() as a whole, on
 // a square and on a plate with two holes of about 10^4, 10^5 and 10^6 quads:
 //   make bench   (or build/bench/quadsplit_bench --benchmark_filter=BM_Split)
-// The second argument of BM_Split is the thread count. Google Benchmark
-// prints the machine (CPUs, caches) it ran on.
+// The second argument of BM_Split, BM_FindSplit and BM_Mesh is the thread
+// count. Google Benchmark prints the machine (CPUs, caches) it ran on.
 
 #include <benchmark/benchmark.h>
 
@@ -16,6 +16,7 @@
 #include "smooth/laplacian_smoothing.hpp"
 #include "smooth/quality_optimization.hpp"
 #include "split/recursive_split.hpp"
+#include "split/split_search.hpp"
 
 namespace {
 
@@ -101,6 +102,22 @@ void BM_Split(benchmark::State& state) {
   count_quads(state, quads);
 }
 
+// One exhaustive split search of the whole prepared loop (the top-level
+// searches of a large domain run before there are subtrees to mesh in
+// parallel): the candidates are scored on range(1) threads.
+template <int Kind>
+void BM_FindSplit(benchmark::State& state) {
+  const quadsplit::Domain d = domain_for(state, Kind);
+  quadsplit::detail::WorkMesh work;
+  const quadsplit::detail::PreparedDomain prep = quadsplit::detail::prepare_domain(d, work);
+  const int threads = static_cast<int>(state.range(1));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(quadsplit::detail::find_split(prep.loops.front(), work, quadsplit::CostWeights{},
+                                                           prep.diagonal,
+                                                           quadsplit::detail::SplitSearchMode::Exhaustive, threads));
+  state.counters["nodes"] = static_cast<double>(prep.loops.front().size());
+}
+
 template <int Kind>
 void BM_Smooth(benchmark::State& state) {
   const quadsplit::Domain d = domain_for(state, Kind);
@@ -159,6 +176,8 @@ BENCHMARK(BM_Prep<0>)->Name("BM_Prep/square")->Apply(sizes);
 BENCHMARK(BM_Prep<1>)->Name("BM_Prep/two_holes")->Apply(sizes);
 BENCHMARK(BM_Split<0>)->Name("BM_Split/square")->Apply(sizes_threads);
 BENCHMARK(BM_Split<1>)->Name("BM_Split/two_holes")->Apply(sizes_threads);
+BENCHMARK(BM_FindSplit<0>)->Name("BM_FindSplit/square")->Apply(sizes_threads);
+BENCHMARK(BM_FindSplit<1>)->Name("BM_FindSplit/two_holes")->Apply(sizes_threads);
 BENCHMARK(BM_Smooth<0>)->Name("BM_Smooth/square")->Apply(sizes);
 BENCHMARK(BM_Smooth<1>)->Name("BM_Smooth/two_holes")->Apply(sizes);
 BENCHMARK(BM_Check<0>)->Name("BM_Check/square")->Apply(sizes);

@@ -128,6 +128,42 @@ TEST(FastSplitSearch, ChoosesLinesAsCheapAsTheExhaustiveSearch) {
   EXPECT_LT(gap.worst, 0.1);
 }
 
+// The searches of large loops score their candidates on several threads:
+// the same line (ends, node count, cost) for every count, in both modes,
+// down the recursion of loops of at least 1024 nodes.
+TEST(ParallelSplitSearch, SameLineForEveryThreadCount) {
+  int searches = 0;
+  for (const Domain& domain : {l_shape(200), wavy_plate(140), square(300)}) {
+    WorkMesh work;
+    const PreparedDomain prep = prepare_domain(domain, work);
+    std::vector<Walk> stack = prep.loops;
+    const CostWeights w;
+    while (!stack.empty()) {
+      const Walk walk = std::move(stack.back());
+      stack.pop_back();
+      if (walk.size() < 1024) continue;
+      for (const SplitSearchMode mode : {SplitSearchMode::Fast, SplitSearchMode::Exhaustive}) {
+        const auto one = find_split(walk, work, w, prep.diagonal, mode, 1);
+        ASSERT_TRUE(one.has_value());
+        ++searches;
+        for (int threads : {2, 3, 0}) {
+          const auto other = find_split(walk, work, w, prep.diagonal, mode, threads);
+          ASSERT_TRUE(other.has_value());
+          EXPECT_EQ(one->a, other->a) << "threads " << threads;
+          EXPECT_EQ(one->b, other->b) << "threads " << threads;
+          EXPECT_EQ(one->m, other->m) << "threads " << threads;
+          EXPECT_EQ(std::memcmp(&one->cost, &other->cost, sizeof(double)), 0) << "threads " << threads;
+        }
+      }
+      const auto s = find_split(walk, work, w, prep.diagonal, SplitSearchMode::Fast, 2);
+      auto [first, second] = split_walk(walk, *s, work);
+      stack.push_back(std::move(second));
+      stack.push_back(std::move(first));
+    }
+  }
+  EXPECT_GE(searches, 6);
+}
+
 TEST(ParallelSplitting, SameMeshForEveryThreadCount) {
   std::vector<Domain> domains{square(200), wavy_plate(60), l_shape(120)};
   for (std::uint64_t seed = 0; seed < 4; ++seed) domains.push_back(testing::random_domain(seed));
