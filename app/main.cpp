@@ -66,6 +66,7 @@ quadsplit::WriteOptions write_options(const MeshCommand& cmd) {
   if (!cmd.abaqus_element.empty()) options.abaqus_element = quadsplit::abaqus_element_from_name(cmd.abaqus_element);
   options.picture.tags = cmd.picture_tags;
   options.picture.node_ids = cmd.picture_node_ids;
+  options.threads = cmd.threads;
   return options;
 }
 

@@ -2,7 +2,7 @@
 // smoothing, the invariant check, writing MSH) and of mesh() as a whole, on
 // a square and on a plate with two holes of about 10^4, 10^5 and 10^6 quads:
 //   make bench   (or build/bench/quadsplit_bench --benchmark_filter=BM_Split)
-// The second argument of BM_Split is the thread count. Google Benchmark
+// The second argument of BM_Split, BM_NodeRings, BM_LaplaceSweeps and BM_Mesh is the thread count. Google Benchmark
 // prints the machine (CPUs, caches) it ran on.
 
 #include <benchmark/benchmark.h>
@@ -14,6 +14,9 @@
 #include "domain/prepare_domain.hpp"
 #include "quadsplit/quadsplit.hpp"
 #include "smooth/laplacian_smoothing.hpp"
+#include "smooth/node_rings.hpp"
+#include "smooth/quality_stages.hpp"
+#include "smooth/smoothing_sweeps.hpp"
 #include "smooth/quality_optimization.hpp"
 #include "split/recursive_split.hpp"
 
@@ -118,6 +121,49 @@ void BM_Smooth(benchmark::State& state) {
   count_quads(state, split.quads.size());
 }
 
+quadsplit::detail::WorkMesh split_mesh(const benchmark::State& state, int kind) {
+  const quadsplit::Domain d = domain_for(state, kind);
+  quadsplit::detail::WorkMesh split;
+  const quadsplit::detail::PreparedDomain prep = quadsplit::detail::prepare_domain(d, split);
+  quadsplit::detail::split_all(prep.loops, split, quadsplit::MeshOptions{}, prep.diagonal);
+  return split;
+}
+
+// The ring table every smoothing stage builds first; second argument: threads.
+template <int Kind>
+void BM_NodeRings(benchmark::State& state) {
+  const quadsplit::detail::WorkMesh split = split_mesh(state, Kind);
+  const int threads = static_cast<int>(state.range(1));
+  for (auto _ : state) {
+    const quadsplit::detail::NodeRings rings(split, threads);
+    benchmark::DoNotOptimize(rings.colour_nodes.data());
+  }
+  count_quads(state, split.quads.size());
+}
+
+// The pipeline's guarded Laplace sweeps (stage smooth:laplace without the
+// clean-up before it), rings included; second argument: threads.
+template <int Kind>
+void BM_LaplaceSweeps(benchmark::State& state) {
+  const quadsplit::detail::WorkMesh split = split_mesh(state, Kind);
+  quadsplit::detail::SweepOptions o;
+  o.tolerance = quadsplit::detail::kSmoothTolerance;
+  o.threads = static_cast<int>(state.range(1));
+  for (auto _ : state) {
+    state.PauseTiming();
+    quadsplit::detail::WorkMesh work = split;
+    state.ResumeTiming();
+    const quadsplit::detail::NodeRings rings(work, o.threads);
+    benchmark::DoNotOptimize(quadsplit::detail::smoothing_sweeps(work, rings, o).moves);
+  }
+  count_quads(state, split.quads.size());
+}
+
+void sizes_threads_wall(benchmark::internal::Benchmark* b) {
+  sizes_threads(b);
+  b->UseRealTime();
+}
+
 template <int Kind>
 void BM_Check(benchmark::State& state) {
   const quadsplit::Domain d = domain_for(state, Kind);
@@ -161,6 +207,10 @@ BENCHMARK(BM_Split<0>)->Name("BM_Split/square")->Apply(sizes_threads);
 BENCHMARK(BM_Split<1>)->Name("BM_Split/two_holes")->Apply(sizes_threads);
 BENCHMARK(BM_Smooth<0>)->Name("BM_Smooth/square")->Apply(sizes);
 BENCHMARK(BM_Smooth<1>)->Name("BM_Smooth/two_holes")->Apply(sizes);
+BENCHMARK(BM_NodeRings<0>)->Name("BM_NodeRings/square")->Apply(sizes_threads_wall);
+BENCHMARK(BM_NodeRings<1>)->Name("BM_NodeRings/two_holes")->Apply(sizes_threads_wall);
+BENCHMARK(BM_LaplaceSweeps<0>)->Name("BM_LaplaceSweeps/square")->Apply(sizes_threads_wall);
+BENCHMARK(BM_LaplaceSweeps<1>)->Name("BM_LaplaceSweeps/two_holes")->Apply(sizes_threads_wall);
 BENCHMARK(BM_Check<0>)->Name("BM_Check/square")->Apply(sizes);
 BENCHMARK(BM_Check<1>)->Name("BM_Check/two_holes")->Apply(sizes);
 BENCHMARK(BM_Summary<0>)->Name("BM_Summary/square")->Apply(sizes);

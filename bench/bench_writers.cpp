@@ -1,6 +1,7 @@
 // Streaming speed of every mesh writer on a warped structured grid of 10^6
 // quads (and 10^4 for the picture formats' small case):
 //   build/bench/quadsplit_bench --benchmark_filter=BM_Write
+// (BM_WriteMsh41Threads/1000/T: the MSH 4.1 text formatted in T threads.)
 // Output goes to a stream that only counts bytes, so the figures are the
 // writers' own cost (formatting and buffering), not the disk's.
 #include <benchmark/benchmark.h>
@@ -69,6 +70,15 @@ void run(benchmark::State& state, Write write) {
 }
 
 void BM_WriteMsh41(benchmark::State& s) { run(s, [](const auto& m, auto& o) { quadsplit::write_msh41(m, o); }); }
+// Second argument: formatting threads (the same bytes for every count).
+void BM_WriteMsh41Threads(benchmark::State& s) {
+  const int threads = static_cast<int>(s.range(1));
+  run(s, [threads](const auto& m, auto& o) { quadsplit::write_msh41(m, o, threads); });
+}
+void BM_WriteMsh22Threads(benchmark::State& s) {
+  const int threads = static_cast<int>(s.range(1));
+  run(s, [threads](const auto& m, auto& o) { quadsplit::write_msh22(m, o, threads); });
+}
 void BM_WriteMsh41Binary(benchmark::State& s) {
   run(s, [](const auto& m, auto& o) { quadsplit::write_msh41_binary(m, o); });
 }
@@ -82,6 +92,8 @@ void BM_WriteSvg(benchmark::State& s) { run(s, [](const auto& m, auto& o) { quad
 void BM_WritePng(benchmark::State& s) { run(s, [](const auto& m, auto& o) { quadsplit::write_png(m, o); }); }
 
 BENCHMARK(BM_WriteMsh41)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WriteMsh41Threads)->Args({1000, 1})->Args({1000, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_WriteMsh22Threads)->Args({1000, 1})->Args({1000, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_WriteMsh41Binary)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WriteMsh22)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WriteVtu)->Arg(1000)->Unit(benchmark::kMillisecond);

@@ -322,6 +322,46 @@ TEST(writer_msh, coordinates_read_back_exactly) {
   }
 }
 
+// A 400 x 400 grid: enough nodes and quads for the text to be formatted in
+// slices by up to three threads, over several rounds with a short last one.
+QuadMesh big_grid() {
+  constexpr int n = 400;
+  QuadMesh m;
+  const auto id = [](int i, int j) { return static_cast<std::int32_t>(j * (n + 1) + i); };
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) m.nodes.push_back({i + 0.3 * std::sin(0.37 * j), j / 7.0 + 1e-3 * i});
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) m.quads.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+  for (int i = 0; i < n; ++i) m.boundary_edges.push_back({id(i, 0), id(i + 1, 0), 1});
+  for (int j = 0; j < n; ++j) m.boundary_edges.push_back({id(n, j), id(n, j + 1), 2});
+  for (int i = n; i > 0; --i) m.boundary_edges.push_back({id(i, n), id(i - 1, n), 1});
+  for (int j = n; j > 0; --j) m.boundary_edges.push_back({id(0, j), id(0, j - 1), 2});
+  return m;
+}
+
+template <class Writer>
+std::string written_in(Writer writer, const QuadMesh& mesh, int threads) {
+  std::ostringstream out;
+  writer(mesh, out, threads);
+  return out.str();
+}
+
+TEST(writer_msh, the_same_bytes_for_every_thread_count) {
+  const QuadMesh m = big_grid();
+  const std::string one = written(write_msh41, m);
+  // The last node and the last quad, in order, ahead of the boundary lines.
+  EXPECT_NE(one.find("\n160800\n160801\n0 0 0\n1 0.001 0\n"), std::string::npos);
+  EXPECT_NE(one.find("\n160000 160399 160400 160801 160800\n1 1 1 800\n160001 1 2\n"), std::string::npos);
+  const auto msh41 = [](const QuadMesh& mesh, std::ostream& out, int threads) { write_msh41(mesh, out, threads); };
+  const auto msh22 = [](const QuadMesh& mesh, std::ostream& out, int threads) { write_msh22(mesh, out, threads); };
+  const std::string one22 = written(write_msh22, m);
+  EXPECT_NE(one22.find("\n160000 3 2 1 1 160399 160400 160801 160800\n160001 1 2 1 1 1 2\n"), std::string::npos);
+  for (int threads : {1, 2, 3, 0}) {
+    EXPECT_EQ(written_in(msh41, m, threads), one) << threads << " threads";
+    EXPECT_EQ(written_in(msh22, m, threads), one22) << threads << " threads";
+  }
+}
+
 TEST(writer_any, empty_mesh_is_written_in_every_format) {
   const QuadMesh empty;
   EXPECT_NE(written(write_msh41, empty).find("$Nodes\n0 0 0 0\n$EndNodes"), std::string::npos);

@@ -71,6 +71,9 @@ struct PictureOptions {
 struct WriteOptions {
   AbaqusElement abaqus_element = AbaqusElement::CPS4;
   PictureOptions picture;
+  /// Threads formatting the large text formats (MSH 4.1 and 2.2); 0 = every
+  /// core. The bytes written are the same for every count.
+  int threads = 1;
 };
 
 /// Write a mesh. Writes to a temporary name beside `path` and renames it at
@@ -106,6 +109,8 @@ QuadMesh read_mesh(const std::string& path, MeshReadInfo* info = nullptr);
 
 /// Stream writers (no temporary file).
 void write_msh41(const QuadMesh& mesh, std::ostream& out);
+/// write_msh41 formatting in `threads` threads (0 = every core): the same bytes.
+void write_msh41(const QuadMesh& mesh, std::ostream& out, int threads);
 /// VTK XML .vtu, every array raw binary in <AppendedData encoding="raw">.
 void write_vtu(const QuadMesh& mesh, std::ostream& out);
 /// VTK XML .vtu, every array inline as base64 (a pure-text file).
@@ -117,6 +122,8 @@ void write_svg(const QuadMesh& mesh, std::ostream& out, const PictureOptions& pi
 void write_msh41_binary(const QuadMesh& mesh, std::ostream& out);
 /// Gmsh MSH 2.2 ASCII: physical surface 1 "domain", a physical curve per tag.
 void write_msh22(const QuadMesh& mesh, std::ostream& out);
+/// write_msh22 formatting in `threads` threads (0 = every core): the same bytes.
+void write_msh22(const QuadMesh& mesh, std::ostream& out, int threads);
 /// Legacy VTK ASCII (version 4.2): quads with the .vtu's cell and point data.
 void write_vtk_legacy(const QuadMesh& mesh, std::ostream& out);
 /// Legacy VTK BINARY (version 4.2, big-endian as the format requires), the same content.

@@ -131,11 +131,11 @@ void write_mesh(const QuadMesh& mesh, const std::string& path, MeshFormat format
 void write_mesh(const QuadMesh& mesh, const std::string& path, MeshFormat format, const WriteOptions& options) {
   write_file_atomic(path, [&](std::ostream& out) {
     switch (format) {
-      case MeshFormat::Msh41: write_msh41(mesh, out); return;
+      case MeshFormat::Msh41: write_msh41(mesh, out, options.threads); return;
       case MeshFormat::Vtu: write_vtu(mesh, out); return;
       case MeshFormat::Svg: write_svg(mesh, out, options.picture); return;
       case MeshFormat::Msh41Binary: write_msh41_binary(mesh, out); return;
-      case MeshFormat::Msh22: write_msh22(mesh, out); return;
+      case MeshFormat::Msh22: write_msh22(mesh, out, options.threads); return;
       case MeshFormat::VtkLegacy: write_vtk_legacy(mesh, out); return;
       case MeshFormat::Abaqus: write_abaqus(mesh, out, options.abaqus_element); return;
       case MeshFormat::Png: write_png(mesh, out, options.picture); return;

@@ -11,7 +11,9 @@
 
 namespace quadsplit {
 
-void write_msh22(const QuadMesh& mesh, std::ostream& stream) {
+void write_msh22(const QuadMesh& mesh, std::ostream& stream) { write_msh22(mesh, stream, 1); }
+
+void write_msh22(const QuadMesh& mesh, std::ostream& stream, int threads) {
   std::size_t boundary_curve_count = 0;
   const std::vector<detail::Curve> curves = detail::all_curves(mesh, &boundary_curve_count);
 
@@ -22,19 +24,22 @@ void write_msh22(const QuadMesh& mesh, std::ostream& stream) {
   out << "2 1 \"domain\"\n$EndPhysicalNames\n";
 
   out << "$Nodes\n" << mesh.nodes.size() << '\n';
-  for (std::size_t i = 0; i < mesh.nodes.size(); ++i) {
-    out << i + 1 << ' ' << mesh.nodes[i].x << ' ' << mesh.nodes[i].y << " 0\n";
-  }
+  detail::write_items(out, mesh.nodes.size(), threads, [&mesh](auto& sink, std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) sink << i + 1 << ' ' << mesh.nodes[i].x << ' ' << mesh.nodes[i].y << " 0\n";
+  });
   out << "$EndNodes\n";
 
   const std::size_t total = mesh.quads.size() + mesh.boundary_edges.size() + mesh.leader_edges.size();
   out << "$Elements\n" << total << '\n';
   std::size_t tag = 1;
-  for (const auto& q : mesh.quads) {
-    out << tag++ << " 3 2 1 1";
-    for (std::int32_t id : q) out << ' ' << id + 1;
-    out << '\n';
-  }
+  detail::write_items(out, mesh.quads.size(), threads, [&mesh](auto& sink, std::size_t b, std::size_t e) {
+    for (std::size_t k = b; k < e; ++k) {
+      sink << k + 1 << " 3 2 1 1";  // element tags 1 .. quads
+      for (std::int32_t id : mesh.quads[k]) sink << ' ' << id + 1;
+      sink << '\n';
+    }
+  });
+  tag += mesh.quads.size();
   for (const detail::Curve& c : curves) {
     for (const TaggedEdge* e : c.edges) {
       out << tag++ << " 1 2 " << c.entity_tag << ' ' << c.entity_tag << ' ' << e->a + 1 << ' ' << e->b + 1 << '\n';

@@ -47,7 +47,7 @@ void write_entities(detail::OutputBuffer& out, const QuadMesh& mesh, const std::
   out << "\n$EndEntities\n";
 }
 
-void write_nodes(detail::OutputBuffer& out, const QuadMesh& mesh) {
+void write_nodes(detail::OutputBuffer& out, const QuadMesh& mesh, int threads) {
   const std::size_t n = mesh.nodes.size();
   out << "$Nodes\n";
   if (n == 0) {
@@ -55,12 +55,16 @@ void write_nodes(detail::OutputBuffer& out, const QuadMesh& mesh) {
     return;
   }
   out << "1 " << n << " 1 " << n << "\n2 1 0 " << n << '\n';
-  for (std::size_t i = 1; i <= n; ++i) out << i << '\n';
-  for (const Point& p : mesh.nodes) out << p.x << ' ' << p.y << " 0\n";
+  detail::write_items(out, n, threads, [](auto& sink, std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) sink << i + 1 << '\n';
+  });
+  detail::write_items(out, n, threads, [&mesh](auto& sink, std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) sink << mesh.nodes[i].x << ' ' << mesh.nodes[i].y << " 0\n";
+  });
   out << "$EndNodes\n";
 }
 
-void write_elements(detail::OutputBuffer& out, const QuadMesh& mesh, const std::vector<Curve>& curves) {
+void write_elements(detail::OutputBuffer& out, const QuadMesh& mesh, const std::vector<Curve>& curves, int threads) {
   const std::size_t quads = mesh.quads.size();
   const std::size_t total = quads + mesh.boundary_edges.size() + mesh.leader_edges.size();
   const std::size_t blocks = curves.size() + (quads > 0 ? 1 : 0);
@@ -68,11 +72,14 @@ void write_elements(detail::OutputBuffer& out, const QuadMesh& mesh, const std::
   std::size_t tag = 1;
   if (quads > 0) {
     out << "2 1 3 " << quads << '\n';
-    for (const auto& q : mesh.quads) {
-      out << tag++;
-      for (std::int32_t id : q) out << ' ' << id + 1;
-      out << '\n';
-    }
+    detail::write_items(out, quads, threads, [&mesh](auto& sink, std::size_t b, std::size_t e) {
+      for (std::size_t k = b; k < e; ++k) {
+        sink << k + 1;  // element tags 1 .. quads
+        for (std::int32_t id : mesh.quads[k]) sink << ' ' << id + 1;
+        sink << '\n';
+      }
+    });
+    tag += quads;
   }
   for (const Curve& c : curves) {
     out << "1 " << c.entity_tag << " 1 " << c.edges.size() << '\n';
@@ -83,7 +90,9 @@ void write_elements(detail::OutputBuffer& out, const QuadMesh& mesh, const std::
 
 }  // namespace
 
-void write_msh41(const QuadMesh& mesh, std::ostream& stream) {
+void write_msh41(const QuadMesh& mesh, std::ostream& stream) { write_msh41(mesh, stream, 1); }
+
+void write_msh41(const QuadMesh& mesh, std::ostream& stream, int threads) {
   std::size_t boundary_curve_count = 0;
   const std::vector<Curve> curves = detail::all_curves(mesh, &boundary_curve_count);
 
@@ -91,8 +100,8 @@ void write_msh41(const QuadMesh& mesh, std::ostream& stream) {
   out << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
   write_physical_names(out, curves);
   write_entities(out, mesh, curves, boundary_curve_count);
-  write_nodes(out, mesh);
-  write_elements(out, mesh, curves);
+  write_nodes(out, mesh, threads);
+  write_elements(out, mesh, curves, threads);
   out.finish();
 }
 

@@ -7,11 +7,13 @@
 #include <charconv>
 #include <concepts>
 #include <cstring>
+#include <exception>
 #include <ostream>
 #include <string_view>
 #include <vector>
 
 #include "quadsplit/errors.hpp"
+#include "smooth/parallel_ranges.hpp"
 
 namespace quadsplit::detail {
 
@@ -105,5 +107,85 @@ class OutputBuffer {
   std::vector<char> buffer_;
   std::size_t used_ = 0;
 };
+
+/// Text formatted into memory with OutputBuffer's number forms (the same
+/// bytes), for the slices of a file that threads format at once.
+class TextChunk {
+ public:
+  TextChunk& operator<<(std::string_view text) {
+    std::memcpy(room(text.size()), text.data(), text.size());
+    used_ += text.size();
+    return *this;
+  }
+  TextChunk& operator<<(char c) {
+    *room(1) = c;
+    ++used_;
+    return *this;
+  }
+  template <std::integral T>
+    requires(!std::same_as<T, char> && !std::same_as<T, bool>)
+  TextChunk& operator<<(T value) {
+    char* p = room(24);
+    used_ = static_cast<std::size_t>(std::to_chars(p, p + 24, value).ptr - buffer_.data());
+    return *this;
+  }
+  TextChunk& operator<<(double value) {
+    char* p = room(32);
+    used_ = static_cast<std::size_t>(std::to_chars(p, p + 32, value).ptr - buffer_.data());
+    return *this;
+  }
+  const char* data() const { return buffer_.data(); }
+  std::size_t size() const { return used_; }
+  void clear() { used_ = 0; }
+
+ private:
+  char* room(std::size_t n) {
+    if (buffer_.size() - used_ < n) buffer_.resize(std::max<std::size_t>(2 * buffer_.size(), used_ + n + 4096));
+    return buffer_.data() + used_;
+  }
+  std::vector<char> buffer_;
+  std::size_t used_ = 0;
+};
+
+/// Writes the text of items [0, n) in item order: format(sink, begin, end)
+/// appends the text of items [begin, end) to sink (an OutputBuffer or a
+/// TextChunk: write it with a generic lambda). With threads > 1 (0: every
+/// core) and enough items, the threads format consecutive slices at once,
+/// each into its own chunk, and the calling thread writes the chunks in
+/// order (those of one round while the next round is formatted): the bytes
+/// are the same for every thread count. Memory: two slices of text per thread.
+template <class F>
+void write_items(OutputBuffer& out, std::size_t n, int threads, F&& format) {
+  constexpr std::size_t kSlice = std::size_t{1} << 15;  // items per thread and round
+  const std::size_t t = chunk_count(n, threads, kSlice);
+  if (t <= 1) {
+    format(out, std::size_t{0}, n);
+    return;
+  }
+  std::vector<TextChunk> chunks(2 * t);  // rounds alternate between the halves
+  const std::size_t per_round = t * kSlice, rounds = (n + per_round - 1) / per_round;
+  for (std::size_t r = 0; r <= rounds; ++r) {
+    std::exception_ptr failed;  // a write error, rethrown once the threads are joined
+    for_chunks(t, t, [&](std::size_t, std::size_t, std::size_t k) {
+      if (k == 0 && r > 0) {
+        try {
+          for (std::size_t j = 0; j < t; ++j) {
+            const TextChunk& c = chunks[((r - 1) & 1) * t + j];
+            out.bytes(c.data(), c.size());
+          }
+        } catch (...) {
+          failed = std::current_exception();
+          return;
+        }
+      }
+      if (r == rounds) return;
+      const std::size_t b = std::min(n, r * per_round + k * kSlice), e = std::min(n, b + kSlice);
+      TextChunk& c = chunks[(r & 1) * t + k];
+      c.clear();
+      format(c, b, e);
+    });
+    if (failed) std::rethrow_exception(failed);
+  }
+}
 
 }  // namespace quadsplit::detail

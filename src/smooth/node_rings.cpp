@@ -30,45 +30,62 @@ NodeRings::NodeRings(const WorkMesh& work, int threads) {
   const std::size_t nv = work.size(), nq = work.quads.size();
   const std::size_t chunks = chunk_count(nq, threads, kQuadsPerThread);
   start.assign(nv + 1, 0);
-  // Chunk k owns the nodes [nv k / chunks, nv (k+1) / chunks): it reads
-  // every quad but writes only its nodes' counts and slots, in quad order as
-  // the serial fill does, so the rows do not depend on the thread count.
-  const auto owned = [&](auto&& per_corner) {
-    for_chunks(nv, chunks, [&](std::size_t vb, std::size_t ve, std::size_t) {
-      const auto lo = static_cast<NodeId>(vb), hi = static_cast<NodeId>(ve);
-      for (std::size_t k = 0; k < nq; ++k) {
-        const Quad& q = work.quads[k];
-        for (int i = 0; i < 4; ++i)
-          if (q[i] >= lo && q[i] < hi) per_corner(q, k, i);
-      }
-    });
-  };
   if (chunks <= 1) {
     for (const Quad& q : work.quads)
       for (NodeId v : q) ++start[v + 1];
-  } else {
-    owned([&](const Quad& q, std::size_t, int i) { ++start[q[i] + 1]; });
-  }
-  for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
-  const std::size_t corners = static_cast<std::size_t>(start[nv]);
-  slots = HugePageArray<RingSlot>(corners);
-  {
+    for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+    slots = HugePageArray<RingSlot>(static_cast<std::size_t>(start[nv]));
     std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
-    const auto put = [&](const Quad& q, std::size_t k, int i) {
-      slots[fill[q[i]]++] = {q[(i + 1) & 3], q[(i + 2) & 3], static_cast<std::int32_t>(k), q[(i + 3) & 3]};
-    };
-    if (chunks <= 1) {
-      for (std::size_t k = 0; k < nq; ++k)
-        for (int i = 0; i < 4; ++i) put(work.quads[k], k, i);
-    } else {
-      owned(put);
+    for (std::size_t k = 0; k < nq; ++k) {
+      const Quad& q = work.quads[k];
+      for (int i = 0; i < 4; ++i)
+        slots[fill[q[i]]++] = {q[(i + 1) & 3], q[(i + 2) & 3], static_cast<std::int32_t>(k), q[(i + 3) & 3]};
     }
+  } else {
+    // A counting sort in parallel: chunk t counts the corners of its range
+    // of quads per node; node v's slots are then those of chunk 0's quads
+    // (in quad order), then chunk 1's, ...: the rows the serial fill writes.
+    std::vector<std::vector<std::int32_t>> at(chunks);
+    for_chunks(nq, chunks, [&](std::size_t qb, std::size_t qe, std::size_t t) {
+      std::vector<std::int32_t>& c = at[t];
+      c.assign(nv, 0);
+      for (std::size_t k = qb; k < qe; ++k)
+        for (NodeId v : work.quads[k]) ++c[v];
+    });
+    // start[v + 1] = corners at v; at[t][v] = chunk t's corners at v before
+    // it (a node range per chunk), then the prefix of start over the nodes.
+    for_chunks(nv, chunks, [&](std::size_t vb, std::size_t ve, std::size_t) {
+      for (std::size_t v = vb; v < ve; ++v) {
+        std::int32_t sum = 0;
+        for (std::vector<std::int32_t>& c : at) {
+          const std::int32_t n = c[v];
+          c[v] = sum;
+          sum += n;
+        }
+        start[v + 1] = sum;
+      }
+    });
+    for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+    slots = HugePageArray<RingSlot>(static_cast<std::size_t>(start[nv]));
+    for_chunks(nq, chunks, [&](std::size_t qb, std::size_t qe, std::size_t t) {
+      std::vector<std::int32_t>& c = at[t];
+      for (std::size_t k = qb; k < qe; ++k) {
+        const Quad& q = work.quads[k];
+        for (int i = 0; i < 4; ++i)
+          slots[start[q[i]] + c[q[i]]++] = {q[(i + 1) & 3], q[(i + 2) & 3], static_cast<std::int32_t>(k), q[(i + 3) & 3]};
+      }
+    });
   }
   movable.assign(nv, 0);
-  std::vector<std::uint8_t> seam(nv, 0);
+  // Each chunk lists its inner and its seam nodes, ascending; the lists in
+  // chunk order are the ascending lists of all nodes.
+  std::vector<std::vector<NodeId>> inner_of(chunks), seam_of(chunks);
   std::vector<std::int32_t> ring_max(chunks, 0);
   for_chunks(nv, chunks, [&](std::size_t vb, std::size_t ve, std::size_t c) {
     std::int32_t m = 0;
+    std::vector<NodeId>& inner = inner_of[c];
+    std::vector<NodeId>& seam = seam_of[c];
+    inner.reserve(ve - vb);
     for (std::size_t v = vb; v < ve; ++v) {
       const std::int32_t b = start[v], e = start[v + 1];
       m = std::max(m, e - b);
@@ -77,57 +94,64 @@ NodeRings::NodeRings(const WorkMesh& work, int threads) {
       // A seam node has a quad neighbour in another block that may move
       // (any node not fixed: a superset of the movable ones, known now).
       const auto block = static_cast<std::int32_t>(v) / kBlockNodes;
-      for (std::int32_t i = b; i < e; ++i) {
+      bool on_seam = false;
+      for (std::int32_t i = b; i < e && !on_seam; ++i) {
         const NodeId a = slots[i].nbr, o = slots[i].opp;
-        if ((!work.fixed[a] && a / kBlockNodes != block) || (!work.fixed[o] && o / kBlockNodes != block)) {
-          seam[v] = 1;
-          break;
-        }
+        on_seam = (!work.fixed[a] && a / kBlockNodes != block) || (!work.fixed[o] && o / kBlockNodes != block);
       }
+      (on_seam ? seam : inner).push_back(static_cast<NodeId>(v));
     }
     ring_max[c] = m;
   });
   for (std::int32_t m : ring_max) max_ring = std::max(max_ring, m);
-  colour.assign(nv, -1);
+  std::size_t inner_count = 0;
+  for (const std::vector<NodeId>& l : inner_of) inner_count += l.size();
+  inner_nodes.resize(inner_count);
+  {
+    auto out = inner_nodes.begin();
+    for (std::vector<NodeId>& l : inner_of) {
+      out = std::copy(l.begin(), l.end(), out);
+      std::vector<NodeId>().swap(l);
+    }
+  }
   const std::size_t nblocks = (nv + kBlockNodes - 1) / kBlockNodes;
   inner_start.assign(nblocks + 1, 0);
-  inner_nodes.reserve(nv);
+  for (std::size_t b = 1; b <= nblocks; ++b)
+    inner_start[b] = static_cast<std::int32_t>(
+        std::lower_bound(inner_nodes.begin(), inner_nodes.end(), static_cast<std::int64_t>(b) * kBlockNodes) -
+        inner_nodes.begin());
+  colour.assign(nv, -1);
   std::vector<std::int32_t> count;
-  for (std::size_t v = 0; v < nv; ++v) {
-    if (!movable[v]) continue;
-    if (!seam[v]) {
-      ++inner_start[v / kBlockNodes + 1];
-      inner_nodes.push_back(static_cast<NodeId>(v));
-      continue;
-    }
-    // Greedy colouring of the seam nodes in node order.
-    std::uint64_t used = 0;
-    for (std::int32_t i = start[v]; i < start[v + 1]; ++i)
-      for (const NodeId u : {slots[i].nbr, slots[i].opp})
-        if (colour[u] >= 0 && colour[u] < 64) used |= std::uint64_t{1} << colour[u];
-    std::int32_t c = 0;
-    while (c < 64 && (used >> c & 1)) ++c;
-    if (c == 64) {  // a node with over 31 quads: look further
-      std::vector<std::int32_t> taken;
+  // Greedy colouring of the seam nodes in node order.
+  for (const std::vector<NodeId>& l : seam_of) {
+    for (const NodeId v : l) {
+      std::uint64_t used = 0;
       for (std::int32_t i = start[v]; i < start[v + 1]; ++i)
         for (const NodeId u : {slots[i].nbr, slots[i].opp})
-          if (colour[u] >= 64) taken.push_back(colour[u]);
-      std::sort(taken.begin(), taken.end());
-      for (std::int32_t u : taken)
-        if (u == c) ++c;
-        else if (u > c) break;
+          if (colour[u] >= 0 && colour[u] < 64) used |= std::uint64_t{1} << colour[u];
+      std::int32_t c = 0;
+      while (c < 64 && (used >> c & 1)) ++c;
+      if (c == 64) {  // a node with over 31 quads: look further
+        std::vector<std::int32_t> taken;
+        for (std::int32_t i = start[v]; i < start[v + 1]; ++i)
+          for (const NodeId u : {slots[i].nbr, slots[i].opp})
+            if (colour[u] >= 64) taken.push_back(colour[u]);
+        std::sort(taken.begin(), taken.end());
+        for (std::int32_t u : taken)
+          if (u == c) ++c;
+          else if (u > c) break;
+      }
+      colour[v] = c;
+      if (static_cast<std::size_t>(c) >= count.size()) count.resize(static_cast<std::size_t>(c) + 1, 0);
+      ++count[c];
     }
-    colour[v] = c;
-    if (static_cast<std::size_t>(c) >= count.size()) count.resize(static_cast<std::size_t>(c) + 1, 0);
-    ++count[c];
   }
-  for (std::size_t b = 0; b < nblocks; ++b) inner_start[b + 1] += inner_start[b];
   colour_start.assign(count.size() + 1, 0);
   for (std::size_t c = 0; c < count.size(); ++c) colour_start[c + 1] = colour_start[c] + count[c];
   colour_nodes.resize(static_cast<std::size_t>(colour_start.back()));
   std::vector<std::int32_t> at(colour_start.begin(), colour_start.end() - 1);
-  for (std::size_t v = 0; v < nv; ++v)
-    if (colour[v] >= 0) colour_nodes[at[colour[v]]++] = static_cast<NodeId>(v);
+  for (const std::vector<NodeId>& l : seam_of)
+    for (const NodeId v : l) colour_nodes[at[colour[v]]++] = v;
 }
 
 }  // namespace quadsplit::detail

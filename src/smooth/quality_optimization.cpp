@@ -13,7 +13,7 @@ namespace quadsplit::detail {
 namespace {
 
 constexpr std::size_t kQuadsPerThread = 50000;  // below these a thread costs more than it saves
-constexpr std::size_t kNodesPerThread = 20000;  // seam nodes of a colour scanned per thread
+constexpr std::size_t kNodesPerThread = 1024;   // seam nodes of a colour scanned per thread
 
 constexpr double kDirs[8][2] = {{1, 0},  {0.7071067811865476, 0.7071067811865476},   {0, 1},
                                 {-0.7071067811865476, 0.7071067811865476},           {-1, 0},

@@ -12,7 +12,9 @@
 namespace quadsplit::detail {
 namespace {
 
-constexpr std::size_t kNodesPerThread = 20000;  // below this a thread costs more than it saves
+// Seam nodes of one colour per thread: a visit costs about a microsecond
+// (a move with its quality check several), a thread's start tens.
+constexpr std::size_t kSeamNodesPerThread = 1024;
 
 // Mean of the edge neighbours; `h2` gets the mean squared edge length.
 Point laplace_target(const WorkMesh& work, const NodeRings& rings, NodeId v, double& h2) {
@@ -169,7 +171,7 @@ SmoothStats smoothing_sweeps(WorkMesh& work, const NodeRings& rings, const Sweep
     for (int c = 0; c < rings.colours(); ++c) {
       const NodeId* nodes = rings.colour_nodes.data() + rings.colour_start[c];
       const auto n = static_cast<std::size_t>(rings.colour_start[c + 1] - rings.colour_start[c]);
-      parallel_ranges(n, o.threads, kNodesPerThread,
+      parallel_ranges(n, o.threads, kSeamNodesPerThread,
                       [&](std::size_t b, std::size_t e, std::size_t chunk) { run(nodes, b, e, scratch[chunk]); });
     }
     ++stats.sweeps;
