@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/edge_floor.hpp"
+#include "smooth/huge_page_array.hpp"
 #include "smooth/parallel_ranges.hpp"
 #include "smooth/ring_quality.hpp"
 
@@ -14,6 +15,17 @@ namespace {
 
 constexpr std::size_t kQuadsPerThread = 50000;  // below these a thread costs more than it saves
 constexpr std::size_t kNodesPerThread = 1024;   // seam nodes of a colour scanned per thread
+constexpr std::size_t kFillPerThread = std::size_t{1} << 18;  // entries of a per-node array set per thread
+
+// n copies of `value`, set (and so first touched) by the threads at once.
+template <class T>
+HugePageArray<T> filled(std::size_t n, T value, int threads) {
+  HugePageArray<T> a(n);
+  parallel_ranges(n, threads, kFillPerThread, [&](std::size_t b, std::size_t e, std::size_t) {
+    for (std::size_t i = b; i < e; ++i) a[i] = value;
+  });
+  return a;
+}
 
 constexpr double kDirs[8][2] = {{1, 0},  {0.7071067811865476, 0.7071067811865476},   {0, 1},
                                 {-0.7071067811865476, 0.7071067811865476},           {-1, 0},
@@ -44,11 +56,11 @@ OptimizeStats optimize_worst_quality(WorkMesh& work, const NodeRings& rings, int
     sc.d2.resize(sc.trial.size());
     sc.corners.resize(sc.trial.size());
   }
-  std::vector<int> mark(work.size(), -1);  // sweep that made the node a candidate
+  HugePageArray<int> mark = filled(work.size(), -1, threads);  // sweep that made the node a candidate
   // Sweep in which a node's ring last changed: a node whose ring did not
   // change since its last search would find the same (no) move again.
-  std::vector<int> changed(work.size(), 0);
-  std::vector<double> first_mean(work.size(), -1.0);  // written only by the search of its own node
+  HugePageArray<int> changed = filled(work.size(), 0, threads);
+  HugePageArray<double> first_mean = filled(work.size(), -1.0, threads);  // written only by the search of its own node
   // Pattern search at v; moves it if that raises its ring's worst moving corner.
   auto search = [&](NodeId v, int s, Scratch& sc) {
     const double cached = cached_ring_quality(rings, sj, v);

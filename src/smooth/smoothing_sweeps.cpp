@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/edge_floor.hpp"
+#include "smooth/huge_page_array.hpp"
 #include "smooth/parallel_ranges.hpp"
 #include "smooth/ring_quality.hpp"
 
@@ -15,6 +16,16 @@ namespace {
 // Seam nodes of one colour per thread: a visit costs about a microsecond
 // (a move with its quality check several), a thread's start tens.
 constexpr std::size_t kSeamNodesPerThread = 1024;
+constexpr std::size_t kFillPerThread = std::size_t{1} << 18;  // entries of a per-node array set per thread
+
+// n copies of `value`, set (and so first touched) by the threads at once.
+HugePageArray<int> filled(std::size_t n, int value, int threads) {
+  HugePageArray<int> a(n);
+  parallel_ranges(n, threads, kFillPerThread, [&](std::size_t b, std::size_t e, std::size_t) {
+    for (std::size_t i = b; i < e; ++i) a[i] = value;
+  });
+  return a;
+}
 
 // Mean of the edge neighbours; `h2` gets the mean squared edge length.
 Point laplace_target(const WorkMesh& work, const NodeRings& rings, NodeId v, double& h2) {
@@ -90,8 +101,8 @@ SmoothStats smoothing_sweeps(WorkMesh& work, const NodeRings& rings, const Sweep
   // rings of the nodes the previous sweep moved: the sweep stamps them in
   // queued[(s + 1) & 1], the next one reads them there.
   const bool track = o.tolerance > 0.0;
-  std::vector<int> queued[2];
-  if (track) queued[0].assign(nv, -1), queued[1].assign(nv, -1);
+  HugePageArray<int> queued[2];
+  if (track) queued[0] = filled(nv, -1, o.threads), queued[1] = filled(nv, -1, o.threads);
   const double tol2 = o.tolerance * o.tolerance;
   const std::size_t max_chunks = chunk_count(std::size_t{1} << 40, o.threads, 1);
   struct Scratch {
@@ -137,7 +148,7 @@ SmoothStats smoothing_sweeps(WorkMesh& work, const NodeRings& rings, const Sweep
         for (std::int32_t k = b; k < e; ++k) sj[rings.slots[k].quad] = sc.trial[k - b];
       if (track) {
         // Several nodes of the colour may stamp one neighbour: the same value.
-        std::vector<int>& q = queued[(s + 1) & 1];
+        HugePageArray<int>& q = queued[(s + 1) & 1];
         auto stamp = [&](NodeId x) { std::atomic_ref<int>(q[x]).store(s + 1, std::memory_order_relaxed); };
         stamp(v);
         for (std::int32_t k = b; k < e; ++k) {
@@ -157,7 +168,7 @@ SmoothStats smoothing_sweeps(WorkMesh& work, const NodeRings& rings, const Sweep
   // write, so the result is the same for every thread count.
   for (int s = 0; s < o.sweeps; ++s) {
     const bool all = s == 0 || !track;
-    const std::vector<int>* now = all ? nullptr : &queued[s & 1];
+    const HugePageArray<int>* now = all ? nullptr : &queued[s & 1];
     std::size_t moved_before = 0;
     for (const Scratch& sc : scratch) moved_before += sc.moves;
     auto run = [&](const NodeId* nodes, std::size_t b, std::size_t e, Scratch& sc) {
