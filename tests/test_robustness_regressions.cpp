@@ -123,6 +123,28 @@ TEST(Regression, TouchingHolesRingWithinEdgeClearance) {
   expect_valid_mesh("touching_holes_3864_ring_clearance.poly");
 }
 
+// Seed 1316 meshed (ring of quads) but over its stress CPU bound (0.5 s +
+// 200 us per input node and quad = 0.75 s; 0.63-0.84 s measured): before the
+// ring, its 38-node channel went through every cut of the cut search, which
+// met the same failing sub-loops again and again, and through every
+// triangulation's free-node placement twice, the second time (without the
+// shoelace test) also for the placements that had never got their corners
+// right. Failed sub-loops are now not done again and those placements not
+// run again, with the same mesh: counted, not timed, the fallback's effort
+// (loops tried by the cut search plus placements) went from 2,525 to 1,879,
+// and the CPU time of the CLI from 0.63-0.77 s to 0.50-0.57 s (3 runs each, loaded machine).
+TEST(Regression, TouchingHoles1316FallbackEffortBounded) {
+  const quadsplit::Domain domain = quadsplit::read_poly(kData + "/regressions/touching_holes_1316_ring_clearance.poly");
+  quadsplit::MeshOptions options;
+  options.threads = 1;  // the effort is counted per thread
+  quadsplit::detail::fallback_effort() = 0;
+  const quadsplit::QuadMesh mesh = quadsplit::mesh(domain, options);
+  const std::size_t effort = quadsplit::detail::fallback_effort();
+  EXPECT_TRUE(quadsplit::check_mesh(mesh, domain).ok());
+  EXPECT_EQ(mesh.quads.size(), 1097u);  // the same mesh as before
+  EXPECT_LT(effort, 2200u) << effort;
+}
+
 // A needle spike from the side of a unit square whose base is 2 ulps wide:
 // only one quad can hold its tip, and that quad's fourth corner must lie in
 // the spike's cone beyond the base, inside the square (cut_off_spike).

@@ -105,11 +105,17 @@ class Placement {
   bool run() {
     for (int sweep = 0; sweep < kSweeps; ++sweep) {
       if (all_ok()) return true;
-      if (corners_ok()) return false;  // only the shoelace sums fail: moving on does not help them
+      if (corners_ok()) {
+        corners_held_ = true;
+        return false;  // only the shoelace sums fail: moving on does not help them
+      }
       for (std::size_t v = first_node_; v < work_.size(); ++v) relocate(static_cast<NodeId>(v));
     }
+    corners_held_ = corners_ok();
     return all_ok();
   }
+
+  bool corners_held() const { return corners_held_; }
 
  private:
   bool is_free(NodeId v) const { return static_cast<std::size_t>(v) >= first_node_; }
@@ -231,16 +237,21 @@ class Placement {
   WorkMesh& work_;
   std::size_t first_node_, first_quad_;
   bool require_shoelace_;
+  bool corners_held_ = false;
   std::vector<Corner> corners_;
   std::vector<std::vector<std::size_t>> corners_of_;
 };
 
 }  // namespace
 
-bool place_free_nodes(WorkMesh& work, std::size_t first_node, std::size_t first_quad, bool require_shoelace) {
+bool place_free_nodes(WorkMesh& work, std::size_t first_node, std::size_t first_quad, bool require_shoelace,
+                      bool* corners_held) {
+  if (corners_held) *corners_held = false;
   if (first_node >= work.size()) return false;
   std::vector<Point> saved(work.pts.begin() + static_cast<std::ptrdiff_t>(first_node), work.pts.end());
-  if (Placement(work, first_node, first_quad, require_shoelace).run()) return true;
+  Placement placement(work, first_node, first_quad, require_shoelace);
+  if (placement.run()) return true;
+  if (corners_held) *corners_held = placement.corners_held();
   std::copy(saved.begin(), saved.end(), work.pts.begin() + static_cast<std::ptrdiff_t>(first_node));
   return false;
 }

@@ -21,7 +21,11 @@ namespace quadsplit::detail {
 /// `require_shoelace` (impossible for quads whose area is below the rounding
 /// error of the shoelace sum at their coordinates' magnitude), and every free
 /// node's corners add up to one full turn (the patch is not folded).
-/// Positions are left as they are on failure.
-bool place_free_nodes(WorkMesh& work, std::size_t first_node, std::size_t first_quad, bool require_shoelace);
+/// Positions are left as they are on failure. On failure, `*corners_held`
+/// (if given) says whether the placement ever reached all corner tests
+/// holding; where it did not, the same patch without the shoelace
+/// requirement fails the same way.
+bool place_free_nodes(WorkMesh& work, std::size_t first_node, std::size_t first_quad, bool require_shoelace,
+                      bool* corners_held = nullptr);
 
 }  // namespace quadsplit::detail

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "geometry/convex_quad.hpp"
 #include "geometry/predicates.hpp"
@@ -376,8 +377,18 @@ constexpr int kCutAttempts = 1500;
 constexpr std::size_t kMaxCutLoop = 40;
 constexpr int kCutLevels = 3;  // cuts of cuts of cuts
 
-bool quadrangulate_walk(const Walk& walk, WorkMesh& work, int cuts_left, int& attempts) {
+// Sub-loops (node sequences) quadrangulate_walk found nothing for, with the
+// most cut levels it had then. With fewer or as many levels the same loop
+// fails again (its options are a subset), so it is not done again: the cuts
+// meet the same sub-loops from many diagonals (touching_holes 1316, a 38-node
+// channel no cut fits, spent a third of its time there). Only failures are
+// skipped, so every cut search that succeeded takes the same path.
+using FailedWalks = std::map<Walk, int>;
+
+bool quadrangulate_walk(const Walk& walk, WorkMesh& work, int cuts_left, int& attempts, FailedWalks& failed) {
   if (walk.size() < 4 || walk.size() % 2 != 0) return false;
+  if (const auto it = failed.find(walk); it != failed.end() && it->second >= cuts_left) return false;
+  ++fallback_effort();
   const std::size_t nodes = work.size(), quads = work.quads.size();
   std::vector<Triangle> tris;
   int diagonals = 0;
@@ -417,11 +428,15 @@ bool quadrangulate_walk(const Walk& walk, WorkMesh& work, int cuts_left, int& at
         right.assign(walk.begin() + j, walk.end());
         right.insert(right.end(), walk.begin(), walk.begin() + i + 1);
         if (--attempts < 0) return false;
-        if (quadrangulate_walk(left, work, cuts_left - 1, attempts) &&
-            quadrangulate_walk(right, work, cuts_left - 1, attempts))
+        if (quadrangulate_walk(left, work, cuts_left - 1, attempts, failed) &&
+            quadrangulate_walk(right, work, cuts_left - 1, attempts, failed))
           return true;
         work.roll_back(nodes, quads);
       }
+  }
+  if (attempts >= 0) {  // a failure for want of attempts says nothing about the loop
+    int& levels = failed.try_emplace(walk, cuts_left).first->second;
+    levels = std::max(levels, cuts_left);
   }
   return false;
 }
@@ -438,12 +453,21 @@ bool quadrangulate_with_free_nodes(const Walk& walk, WorkMesh& work) {
   std::vector<Triangle> tris;
   int diagonals = 0;
   // With a positive rounded shoelace area for every quad first, then (for
-  // quads too small for it at their coordinates' magnitude) without.
+  // quads too small for it at their coordinates' magnitude) without. An
+  // attempt whose first placement never had all corners holding fails the
+  // second time the same way (the moves do not depend on the shoelace
+  // test), so only the others are placed again (touching_holes 1316).
+  std::vector<char> corners_held;
   for (const bool shoelace : {true, false}) {
+    std::size_t index = 0;
     auto attempt = [&](bool built) {
-      if (built && triangles_to_quads(tris, diagonals, work, QuadTest::none) &&
-          place_free_nodes(work, nodes, quads, shoelace))
+      const std::size_t k = index++;
+      if (shoelace) corners_held.push_back(0);
+      bool held = false;
+      if (built && (shoelace || corners_held[k]) && triangles_to_quads(tris, diagonals, work, QuadTest::none) &&
+          (++fallback_effort(), place_free_nodes(work, nodes, quads, shoelace, &held)))
         return true;
+      if (shoelace) corners_held[k] = held;
       work.roll_back(nodes, quads);
       return false;
     };
@@ -505,7 +529,8 @@ bool cut_off_spike(const Walk& walk, WorkMesh& work, int depth) {
         Walk rest = walk;
         rest[i] = xi;
         int attempts = kCutAttempts;
-        if (quadrangulate_walk(rest, work, kCutLevels, attempts) || quadrangulate_with_free_nodes(rest, work) ||
+        FailedWalks failed;
+        if (quadrangulate_walk(rest, work, kCutLevels, attempts, failed) || quadrangulate_with_free_nodes(rest, work) ||
             cut_off_spike(rest, work, depth + 1))
           return true;
         work.roll_back(nodes, quads);
@@ -518,9 +543,15 @@ bool cut_off_spike(const Walk& walk, WorkMesh& work, int depth) {
 
 }  // namespace
 
+std::size_t& fallback_effort() {
+  thread_local std::size_t effort = 0;
+  return effort;
+}
+
 bool quadrangulate_by_triangles(const Walk& walk, WorkMesh& work) {
   int attempts = kCutAttempts;
-  bool ok = quadrangulate_walk(walk, work, kCutLevels, attempts);
+  FailedWalks failed;
+  bool ok = quadrangulate_walk(walk, work, kCutLevels, attempts, failed);
   if (!ok) ok = quadrangulate_with_free_nodes(walk, work);
   if (!ok) ok = cut_off_spike(walk, work, 0);
   if (!ok) ok = quadrangulate_by_ring(walk, work);

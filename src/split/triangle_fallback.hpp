@@ -2,6 +2,8 @@
 // The fallback that always yields quads: triangulate the loop, then turn the
 // triangles into quads without adding nodes to the loop itself.
 
+#include <cstddef>
+
 #include "core/work_mesh.hpp"
 
 namespace quadsplit::detail {
@@ -25,5 +27,10 @@ namespace quadsplit::detail {
 /// first passes can do never change. Appends nodes and quads to `work`;
 /// false (nothing appended) if it failed.
 bool quadrangulate_by_triangles(const Walk& walk, WorkMesh& work);
+
+/// Work done by the fallback on this thread so far: every loop the cut
+/// search tried quads for and every free-node placement it ran (a count for
+/// tests that bound the fallback's effort without timing it).
+std::size_t& fallback_effort();
 
 }  // namespace quadsplit::detail
