@@ -124,15 +124,16 @@ TEST(Regression, TouchingHolesRingWithinEdgeClearance) {
 }
 
 // Seed 1316 meshed (ring of quads) but over its stress CPU bound (0.5 s +
-// 200 us per input node and quad = 0.75 s; 0.63-0.84 s measured): before the
-// ring, its 38-node channel went through every cut of the cut search, which
-// met the same failing sub-loops again and again, and through every
-// triangulation's free-node placement twice, the second time (without the
-// shoelace test) also for the placements that had never got their corners
-// right. Failed sub-loops are now not done again and those placements not
-// run again, with the same mesh: counted, not timed, the fallback's effort
-// (loops tried by the cut search plus placements) went from 2,525 to 1,879,
-// and the CPU time of the CLI from 0.63-0.77 s to 0.50-0.57 s (3 runs each, loaded machine).
+// 200 us per input node and quad = 0.75 s; 0.63-0.84 s measured). Its
+// fallback loops went through every cut of the cut search, which met the
+// same failing sub-loops again and again, and through every triangulation's
+// free-node placement twice, the second time (without the shoelace test)
+// also for the placements that had never got their corners right. Failed
+// sub-loops are now not done again and those placements not run again
+// (same meshes where they succeeded); counted, not timed, the fallback's
+// effort (loops tried by the cut search plus placements) on this domain is
+// 1,559 against 2,382 without that. With the thin-gap cuts (below) it meshes
+// 713 quads in about 0.36 CPU s.
 TEST(Regression, TouchingHoles1316FallbackEffortBounded) {
   const quadsplit::Domain domain = quadsplit::read_poly(kData + "/regressions/touching_holes_1316_ring_clearance.poly");
   quadsplit::MeshOptions options;
@@ -141,8 +142,22 @@ TEST(Regression, TouchingHoles1316FallbackEffortBounded) {
   const quadsplit::QuadMesh mesh = quadsplit::mesh(domain, options);
   const std::size_t effort = quadsplit::detail::fallback_effort();
   EXPECT_TRUE(quadsplit::check_mesh(mesh, domain).ok());
-  EXPECT_EQ(mesh.quads.size(), 1097u);  // the same mesh as before
-  EXPECT_LT(effort, 2200u) << effort;
+  EXPECT_LT(effort, 2000u) << effort;
+}
+
+// Two rectangular holes 1e-9 apart (of a unit square), their facing sides'
+// nodes exactly opposite: the split search refuses lines across the gap
+// (under its sliver clearance), so the gap went to the fallback, which put
+// 38 free nodes into it, all within the independent checker's hanging-node
+// tolerance (1e-9 of the diagonal) of a wall. Now the loop is first cut by
+// bare edges between facing wall nodes and each cell is one quad, wall to wall.
+TEST(Regression, GapBelowCheckerToleranceMeshedWallToWall) {
+  const quadsplit::Domain domain = quadsplit::read_poly(kData + "/regressions/holes_gap_1e-9_aligned.poly");
+  const quadsplit::QuadMesh mesh = quadsplit::mesh(domain);
+  EXPECT_TRUE(quadsplit::check_mesh(mesh, domain).ok());
+  int in_gap = 0;
+  for (const quadsplit::Point& p : mesh.nodes) in_gap += p.x > 0.4999999995 && p.x < 0.5000000005 && p.y > 0.3 && p.y < 0.7;
+  EXPECT_EQ(in_gap, 0);
 }
 
 // A needle spike from the side of a unit square whose base is 2 ulps wide:

@@ -19,6 +19,7 @@
 #include "geometry/convex_quad.hpp"
 #include "core/line_nodes.hpp"
 #include "quadsplit/errors.hpp"
+#include "split/direct_quadrangulation.hpp"
 #include "split/mapped_patch.hpp"
 #include "split/six_node.hpp"
 #include "split/split_search.hpp"
@@ -76,8 +77,97 @@ bool resolve_six(const Walk& walk, WorkMesh& work) {
   return true;
 }
 
-void fallback(const Walk& walk, WorkMesh& work, SplitStats& stats) {
+// Twice the independent checker's hanging-node tolerance (1e-9 of the
+// bounding-box diagonal): in a quad thinner than this, every point is within
+// the tolerance of one of its long sides.
+constexpr double kThinQuad = 2e-9;
+
+// A 4-node loop across a channel narrower than kThinQuad x the diagonal
+// (holes 1e-9 of the box apart, nodes facing each other): it is kept as the
+// one quad it is, wall to wall, if it is strictly convex exactly and in
+// rounded arithmetic (naive corner cross products and shoelace area, as
+// float64 checkers compute them). The fallback would refine it with free
+// nodes that all lie within the checker's tolerance of a wall ("hanging").
+bool thin_channel_quad(const Walk& walk, const WorkMesh& work, double diagonal) {
+  std::array<Point, 4> p;
+  for (int k = 0; k < 4; ++k) p[k] = work.pts[walk[k]];
+  if (!strictly_convex(p[0], p[1], p[2], p[3])) return false;
+  double shoelace = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    const Point &u = p[(k + 3) % 4], &v = p[k], &w = p[(k + 1) % 4];
+    if (!((v.x - u.x) * (w.y - v.y) - (v.y - u.y) * (w.x - v.x) > 0.0)) return false;
+    shoelace += v.x * w.y - w.x * v.y;
+  }
+  if (!(shoelace > 0.0)) return false;
+  // Thickness: for each pair of opposite sides, how far the ends of one lie
+  // from the other's line; the thinner pair decides.
+  auto off_line = [&](int side, int other) {
+    const Point &a = p[side], &b = p[(side + 1) % 4];
+    const double len = std::hypot(b.x - a.x, b.y - a.y);
+    double far = 0.0;
+    for (const Point& q : {p[other], p[(other + 1) % 4]})
+      far = std::max(far, std::fabs((b.x - a.x) * (q.y - a.y) - (b.y - a.y) * (q.x - a.x)) / len);
+    return far;
+  };
+  const double thickness = std::min(std::max(off_line(0, 2), off_line(2, 0)), std::max(off_line(1, 3), off_line(3, 1)));
+  return thickness < kThinQuad * diagonal;
+}
+
+// A bare edge (no node on it) across a channel narrower than kThinQuad x the
+// diagonal that cuts one thin_channel_quad cell (4 consecutive walk nodes)
+// off the walk, its two ends that close, joined inside the walk. Such cuts
+// mesh a channel wall to wall (a ladder of cells where the walls' nodes face
+// each other); the split search refuses lines that short (under its sliver
+// clearance), and the fallback alone put free nodes into the gap, all within
+// the checker's tolerance of a wall. Loops of up to 64 nodes.
+std::optional<std::pair<int, int>> thin_gap_cut(const Walk& walk, const WorkMesh& work, double diagonal) {
+  const int n = static_cast<int>(walk.size());
+  if (n <= 4 || n > 64) return std::nullopt;
+  const double gap = kThinQuad * diagonal;
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 3) % n;  // the cut off piece i, i+1, i+2, i+3 is one cell
+    const Point &a = work.pts[walk[i]], &b = work.pts[walk[j]];
+    if (walk[i] == walk[j] || std::fabs(a.x - b.x) >= gap || std::fabs(a.y - b.y) >= gap) continue;
+    if (!(std::hypot(a.x - b.x, a.y - b.y) < gap)) continue;
+    const Walk cell{walk[i], walk[(i + 1) % n], walk[(i + 2) % n], walk[j]};
+    if (!thin_channel_quad(cell, work, diagonal) || !walk_diagonal_valid(walk, work, std::min(i, j), std::max(i, j)))
+      continue;
+    return std::pair{i, j};
+  }
+  return std::nullopt;
+}
+
+// Cuts thin_gap_cut cells off the walk while there are any, then does the
+// rest by the triangle fallback; false (nothing appended) if that fails.
+bool fallback_after_thin_cells(const Walk& walk, WorkMesh& work, double diagonal) {
+  const std::size_t nodes = work.size(), quads = work.quads.size();
+  Walk rest = walk, cut_ends;
+  while (const auto cut = thin_gap_cut(rest, work, diagonal)) {
+    const auto [i, j] = *cut;
+    const int n = static_cast<int>(rest.size());
+    work.quads.push_back({rest[i], rest[(i + 1) % n], rest[(i + 2) % n], rest[j]});
+    for (const NodeId v : {rest[i], rest[j]}) {
+      ++work.valence[v];
+      cut_ends.push_back(v);
+    }
+    Walk shorter;
+    for (int k = j; k != (i + 1) % n; k = (k + 1) % n) shorter.push_back(rest[k]);
+    rest = std::move(shorter);
+  }
+  if (cut_ends.empty()) return false;
+  if ((rest.size() == 4 && (work.good_quad(rest[0], rest[1], rest[2], rest[3]) || thin_channel_quad(rest, work, diagonal)) &&
+       (work.quads.push_back({rest[0], rest[1], rest[2], rest[3]}), true)) ||
+      (rest.size() > 4 && quadrangulate_by_triangles(rest, work)))
+    return true;
+  work.roll_back(nodes, quads);
+  for (const NodeId v : cut_ends) --work.valence[v];
+  return false;
+}
+
+void fallback(const Walk& walk, WorkMesh& work, SplitStats& stats, double diagonal) {
   ++stats.fallbacks;
+  // Channels under the checker's tolerance wall to wall first, if the rest then works.
+  if (fallback_after_thin_cells(walk, work, diagonal)) return;
   if (!quadrangulate_by_triangles(walk, work))
     throw MeshingError("could not quadrangulate a loop of " + std::to_string(walk.size()) + " nodes",
                        "near " + describe(work.pts[walk[0]]));
@@ -102,10 +192,10 @@ void split_loops(std::vector<Pending>& stack, WorkMesh& work, const MeshOptions&
       continue;
     }
     if (n == 4) {
-      if (work.good_quad(walk[0], walk[1], walk[2], walk[3]))
+      if (work.good_quad(walk[0], walk[1], walk[2], walk[3]) || thin_channel_quad(walk, work, diagonal))
         work.quads.push_back({walk[0], walk[1], walk[2], walk[3]});
       else
-        fallback(walk, work, stats);
+        fallback(walk, work, stats, diagonal);
       continue;
     }
     if (n == 6 && resolve_six(walk, work)) {
@@ -119,7 +209,7 @@ void split_loops(std::vector<Pending>& stack, WorkMesh& work, const MeshOptions&
     std::optional<SplitChoice> split;
     if (item.depth < kMaxDepth) split = find_split(walk, work, options.weights, diagonal);
     if (!split) {
-      fallback(walk, work, stats);
+      fallback(walk, work, stats, diagonal);
       continue;
     }
     ++stats.splits;
