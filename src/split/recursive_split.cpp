@@ -41,10 +41,10 @@ struct Pending {
 };
 
 // Nodes of the line from a to b, in order from a.
-std::vector<NodeId> place_line_nodes(WorkMesh& work, NodeId a, NodeId b, int m) {
+std::vector<NodeId> place_line_nodes(WorkMesh& work, const Walk& walk, NodeId a, NodeId b, int m) {
   const Point pa = work.pts[a], pb = work.pts[b];
   static thread_local std::vector<double> fractions, sizes;  // reused: one line at a time per thread
-  line_node_fractions(work, a, b, m + 1, fractions, sizes);
+  graded_line_fractions(work, walk, a, b, m + 1, fractions, sizes);
   std::vector<NodeId> line;
   line.reserve(m);
   for (int t = 0; t < m; ++t) {
@@ -482,7 +482,7 @@ SplitStats split_all_parallel(std::vector<Pending>& stack, WorkMesh& work, const
 
 std::pair<Walk, Walk> split_walk(const Walk& walk, const SplitChoice& split, WorkMesh& work) {
   const int a = split.a, b = split.b;
-  const std::vector<NodeId> line = place_line_nodes(work, walk[a], walk[b], split.m);
+  const std::vector<NodeId> line = place_line_nodes(work, walk, walk[a], walk[b], split.m);
   Walk first;
   first.reserve(static_cast<std::size_t>(b - a + 1) + line.size());
   first.insert(first.end(), walk.begin() + a, walk.begin() + b + 1);
