@@ -118,6 +118,16 @@ void graded_line_fractions(const WorkMesh& work, const Walk& walk, NodeId a, Nod
   }
   // Walk nodes whose cap can bind somewhere on the line: finer than the
   // line's coarsest wanted length, but not by more than kLineNodeRatio.
+  // A walk of nearly even spacing keeps the linear rule.
+  double smin = INFINITY, smax = 0.0;
+  for (NodeId v : walk) {
+    smin = std::min(smin, work.spacing[v]);
+    smax = std::max(smax, work.spacing[v]);
+  }
+  if (!(smax >= kLineNodeWalkRatio * smin)) {
+    line_node_fractions(work, a, b, k, fractions, sizes);
+    return;
+  }
   bool binds = false;
   for (NodeId v : walk) {
     if (v == a || v == b) continue;

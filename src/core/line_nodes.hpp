@@ -31,19 +31,23 @@ void line_node_fractions(const WorkMesh& work, NodeId a, NodeId b, int k, std::v
 /// The size field of a splitting line's nodes (graded_line_fractions): the
 /// wanted length at distance d from a walk node v is at most
 /// spacing(v) + kLineNodeGrowth * d, for the nodes v whose spacing is at
-/// least 1 / kLineNodeRatio of the line's coarsest wanted length. Chosen on
-/// ec_water_huge, ec_issue35 and ec_eberly6 (docs/quality.md, "Session 8
+/// least 1 / kLineNodeRatio of the line's coarsest wanted length, and only in
+/// walks whose largest spacing is at least kLineNodeWalkRatio times their
+/// smallest (graded boundaries: coastlines; evenly spaced walks keep the
+/// linear rule). Chosen on the coastline cases (docs/quality.md, "Session 8
 /// (qual8b)"): a steeper cap (growth 1-16) gains less, a flatter one (0.25)
-/// or one from every finer node (no ratio limit) loses.
+/// or one from every finer node (no ratio limit) loses, and without the walk
+/// ratio gmsh_t4 and gmsh_stator lose a little minimum SJ / regularity.
 inline constexpr double kLineNodeGrowth = 0.5;
-inline constexpr double kLineNodeRatio = 2.5;
+inline constexpr double kLineNodeRatio = 2.0;
+inline constexpr double kLineNodeWalkRatio = 4.0;
 
 /// As line_node_fractions (same node count k - 1), but the wanted length
 /// along the line is also capped by the loop it splits (the size field
 /// above), so a line passing close to a moderately finer part of the boundary
 /// is spaced finer there, and its nodes carry that finer spacing into the
 /// later splits. Much finer nodes (beyond kLineNodeRatio) are left to the
-/// split admissibility rule. When the cap nowhere binds the result is
+/// split admissibility rule (src/split/split_admissibility.*). When the cap nowhere binds the result is
 /// exactly line_node_fractions'. O(walk size + samples) per line.
 void graded_line_fractions(const WorkMesh& work, const Walk& walk, NodeId a, NodeId b, int k,
                            std::vector<double>& fractions, std::vector<double>& sizes);
