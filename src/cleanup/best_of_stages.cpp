@@ -6,6 +6,7 @@
 #include <thread>
 #include <utility>
 
+#include "cleanup/bad_quad_repair.hpp"
 #include "cleanup/boundary_fan.hpp"
 #include "cleanup/flat_vertex_insert.hpp"
 #include "cleanup/topological_cleanup.hpp"
@@ -105,6 +106,9 @@ std::vector<StageReport> with_flat_insertions(WorkMesh& work, const MeshOptions&
       r.moves += moves;
     }
   }
+  // Then the quads still below 0.5: a rotation or re-placement at each
+  // (src/cleanup/bad_quad_repair.hpp), counted in this stage's moves.
+  r.moves += repair_bad_quads(work).moves;
   r.min_sj_after = r.moves > 0 ? min_scaled_jacobian(work, options.threads) : r.min_sj_before;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   stages.push_back(r);

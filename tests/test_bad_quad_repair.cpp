@@ -1,0 +1,114 @@
+// Repair of quads below scaled Jacobian 0.5 (src/cleanup/bad_quad_repair.hpp):
+// a quality-driven edge rotation, or a re-placement of the free nodes.
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "cleanup/bad_quad_repair.hpp"
+#include "core/work_mesh.hpp"
+#include "support/work_mesh_checks.hpp"
+
+namespace quadsplit::detail {
+namespace {
+
+using quadsplit::testing::min_quality;
+using quadsplit::testing::quads_at;
+
+bool conforming(const WorkMesh& w) {
+  std::set<std::pair<NodeId, NodeId>> seen;
+  for (const Quad& q : w.quads) {
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j)
+        if (q[i] == q[j]) return false;
+    for (int k = 0; k < 4; ++k)
+      if (!seen.insert({q[k], q[(k + 1) & 3]}).second) return false;
+  }
+  return true;
+}
+
+// A convex hexagon of six input nodes cut by its diagonal H0-H3 into two
+// valid quads of scaled Jacobian 0.46 and 0.03; its diagonal H1-H4 gives 0.87 and 0.98.
+WorkMesh skew_hexagon(bool record_rim) {
+  WorkMesh w;
+  const Point P[6] = {{0.0, 0.0}, {1.0, -0.1}, {2.5, 0.5}, {2.6, 1.2}, {1.0, 1.1}, {-0.1, 1.0}};
+  for (const Point& p : P) w.add_node(p, 1.0, true, 2);
+  w.quads = {{0, 1, 2, 3}, {3, 4, 5, 0}};
+  w.clearance = 1e-6;
+  if (record_rim) {
+    std::vector<std::uint64_t> rim;
+    for (NodeId i = 0; i < 6; ++i) rim.push_back(WorkMesh::edge_key(i, (i + 1) % 6));
+    w.set_input_edges(rim);
+  }
+  return w;
+}
+
+TEST(BadQuadRepair, RotatesTheDiagonalOfABadPair) {
+  WorkMesh w = skew_hexagon(true);
+  ASSERT_LT(min_quality(w), 0.1);
+  const std::vector<Point> pts = w.pts;
+  const BadQuadRepairStats s = repair_bad_quads(w);
+  EXPECT_GE(s.candidates, 1u);
+  EXPECT_EQ(s.moves, 1u);
+  EXPECT_EQ(w.quads.size(), 2u);
+  EXPECT_GT(min_quality(w), 0.85);
+  EXPECT_TRUE(conforming(w));
+  EXPECT_EQ(quads_at(w, 0), 1);  // the diagonal H1-H4: H0 and H3 lost a quad
+  EXPECT_EQ(quads_at(w, 1), 2);
+  EXPECT_EQ(quads_at(w, 4), 2);
+  for (std::size_t v = 0; v < pts.size(); ++v) {
+    EXPECT_EQ(w.pts[v].x, pts[v].x);
+    EXPECT_EQ(w.pts[v].y, pts[v].y);
+  }
+}
+
+TEST(BadQuadRepair, KeepsAnInputEdge) {
+  // Without recorded input edges every edge between two input nodes counts as one.
+  WorkMesh w = skew_hexagon(false);
+  const std::vector<Quad> quads = w.quads;
+  const BadQuadRepairStats s = repair_bad_quads(w);
+  EXPECT_EQ(s.moves, 0u);
+  EXPECT_EQ(w.quads, quads);
+}
+
+// A 2 x 2 grid of unit quads with its middle node (free) pushed towards a corner.
+WorkMesh pushed_grid() {
+  WorkMesh w;
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 3; ++x) w.add_node({double(x), double(y)}, 1.0, !(x == 1 && y == 1), 4);
+  w.pts[4] = {0.6, 0.6};  // 157 degrees in the quad at node 0
+  w.quads = {{0, 1, 4, 3}, {1, 2, 5, 4}, {3, 4, 7, 6}, {4, 5, 8, 7}};
+  w.clearance = 1e-6;
+  return w;
+}
+
+TEST(BadQuadRepair, ReplacesAFreeNode) {
+  WorkMesh w = pushed_grid();
+  ASSERT_LT(min_quality(w), 0.5);
+  const std::vector<Quad> quads = w.quads;
+  const BadQuadRepairStats s = repair_bad_quads(w);
+  EXPECT_GE(s.moves, 1u);
+  EXPECT_EQ(w.quads, quads);  // the grid's edges are all input edges: only the node moves
+  EXPECT_GE(min_quality(w), 0.5);
+  for (NodeId v = 0; v < 9; ++v) {
+    if (v != 4) {
+      EXPECT_EQ(w.pts[v].x, double(v % 3));
+    }
+  }
+}
+
+TEST(BadQuadRepair, LeavesAGoodMeshAlone) {
+  WorkMesh w = pushed_grid();
+  w.pts[4] = {1.0, 1.0};
+  const std::vector<Point> pts = w.pts;
+  const BadQuadRepairStats s = repair_bad_quads(w);
+  EXPECT_EQ(s.candidates, 0u);
+  EXPECT_EQ(s.moves, 0u);
+  for (std::size_t v = 0; v < pts.size(); ++v) EXPECT_EQ(w.pts[v].x, pts[v].x);
+}
+
+}  // namespace
+}  // namespace quadsplit::detail
