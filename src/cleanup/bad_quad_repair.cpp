@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -19,11 +20,13 @@ double quality(const WorkMesh& w, const Quad& c) {
 
 class Repairer : public LocalEdit {
  public:
-  using LocalEdit::LocalEdit;
+  Repairer(WorkMesh& w, std::size_t budget) : LocalEdit(w), budget_(budget) {}
+  bool spent() const { return budget_ == 0; }
 
   // The best option at quad q (0: placement only; then each rotation of
   // sides()); kept if it pays.
   bool try_at(std::int32_t q, int max_irregular) {
+    if (at_sharp_corner(q)) return false;
     sides_ = sides(q);
     std::vector<NodeId> nodes = region(q);
     const Judged before = judge(nodes);
@@ -31,7 +34,8 @@ class Repairer : public LocalEdit {
     Judged best = before;
     int best_option = -1;
     const int options = 2 * (1 + 2 * static_cast<int>(sides_.size()));
-    for (int option = 0; option < options; ++option) {
+    for (int option = 0; option < options && budget_ > 0; ++option) {
+      --budget_;
       Judged j;
       if (!attempt(q, option, nodes, j)) continue;
       undo();
@@ -46,6 +50,25 @@ class Repairer : public LocalEdit {
   }
 
  private:
+  // A corner of q is an input node on the mesh boundary whose quads fill
+  // less than 90 degrees: what the 30-150 rule leaves to the corner
+  // (and what no move here mends), so not worth the options' cost.
+  bool at_sharp_corner(std::int32_t q) const {
+    for (NodeId v : w_.quads[q]) {
+      if (!w_.fixed[v] || interior(v)) continue;
+      double sum = 0.0;
+      for (std::int32_t t : inc(v)) {
+        const Quad& T = w_.quads[t];
+        const int k = corner_of(T, v);
+        const Point &p = w_.pts[v], &a = w_.pts[T[(k + 1) & 3]], &b = w_.pts[T[(k + 3) & 3]];
+        const double ux = a.x - p.x, uy = a.y - p.y, vx = b.x - p.x, vy = b.y - p.y;
+        sum += std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);
+      }
+      if (sum < 0.5 * 3.14159265358979323846) return true;
+    }
+    return false;
+  }
+
   // The edges an option may rotate, as (quad, side) with the side's hexagon
   // allowed: every edge at a corner of q, each once.
   std::vector<std::pair<std::int32_t, int>> sides(std::int32_t q) const {
@@ -177,23 +200,26 @@ class Repairer : public LocalEdit {
   }
 
   std::vector<std::pair<std::int32_t, int>> sides_;  // of the quad being repaired
+  std::size_t budget_;                                // attempts left
 };
 
 }  // namespace
 
-BadQuadRepairStats repair_bad_quads(WorkMesh& work, int max_irregular, std::size_t max_candidates) {
+BadQuadRepairStats repair_bad_quads(WorkMesh& work, int max_irregular, std::size_t max_candidates,
+                                    std::size_t max_attempts) {
   BadQuadRepairStats stats;
   std::vector<std::int32_t> bad;
   for (std::size_t q = 0; q < work.quads.size(); ++q)
     if (quality(work, work.quads[q]) < kSineLimit) bad.push_back(static_cast<std::int32_t>(q));
   if (bad.empty()) return stats;
   if (bad.size() > max_candidates) bad.resize(max_candidates);
-  Repairer rep(work);
+  Repairer rep(work, std::min(work.quads.size(), max_attempts));
   for (int pass = 0; pass < 2; ++pass) {
     std::size_t made = 0;
     for (std::int32_t q : bad) {
       if (!(quality(work, work.quads[q]) < kSineLimit)) continue;  // mended by an earlier move
       if (pass == 0) ++stats.candidates;
+      if (rep.spent()) break;
       if (rep.try_at(q, max_irregular)) ++made;
     }
     stats.moves += made;

@@ -26,8 +26,12 @@ struct BadQuadRepairStats {
 /// touched nodes, then fewest irregular interior nodes, then the highest
 /// worst) is kept only if every such quad is valid, fewer are below 0.5,
 /// their worst is not lower and at most `max_irregular` more interior nodes
-/// are irregular; otherwise the mesh is restored exactly. No input node moves
+/// are irregular; otherwise the mesh is restored exactly. The options tried
+/// (each a rewrite and a placement) are at most min(quads, `max_attempts`)
+/// in all, which bounds the cost (about 0.2 ms an option): a small mesh
+/// with many quads at sharp corners would otherwise pay seconds. No input node moves
 /// and no input edge is removed, so the mesh minimum never drops.
-BadQuadRepairStats repair_bad_quads(WorkMesh& work, int max_irregular = 3, std::size_t max_candidates = 256);
+BadQuadRepairStats repair_bad_quads(WorkMesh& work, int max_irregular = 3, std::size_t max_candidates = 256,
+                                    std::size_t max_attempts = 1000);
 
 }  // namespace quadsplit::detail
