@@ -3,13 +3,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <set>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "cleanup/bad_quad_repair.hpp"
 #include "core/work_mesh.hpp"
+#include "quadsplit/quadsplit.hpp"
 #include "support/work_mesh_checks.hpp"
 
 namespace quadsplit::detail {
@@ -108,6 +111,26 @@ TEST(BadQuadRepair, LeavesAGoodMeshAlone) {
   EXPECT_EQ(s.candidates, 0u);
   EXPECT_EQ(s.moves, 0u);
   for (std::size_t v = 0; v < pts.size(); ++v) EXPECT_EQ(w.pts[v].x, pts[v].x);
+}
+
+// End to end on the graded ellipse of our own
+// (tests/data/quality/graded_ellipse.poly): main (6250288) leaves 4 quads
+// below scaled Jacobian 0.5 (min 0.367); the repair mends one of them
+// without lowering the minimum, the same mesh with 2 threads.
+TEST(BadQuadRepair, GradedEllipseEndToEnd) {
+  const Domain d = quadsplit::read_poly(std::string(QUADSPLIT_TEST_DATA) + "/quality/graded_ellipse.poly");
+  MeshOptions o;
+  o.threads = 1;
+  const QuadMesh m = quadsplit::mesh(d, o);
+  EXPECT_TRUE(quadsplit::check_mesh(m, d).ok());
+  const std::vector<double> sj = quadsplit::scaled_jacobians(m);
+  EXPECT_LE(std::count_if(sj.begin(), sj.end(), [](double x) { return x < 0.5; }), 3);
+  EXPECT_GE(quadsplit::summarize_quality(m).min_scaled_jacobian, 0.367);
+  o.threads = 2;
+  const QuadMesh two = quadsplit::mesh(d, o);
+  EXPECT_EQ(two.quads, m.quads);
+  ASSERT_EQ(two.nodes.size(), m.nodes.size());
+  for (std::size_t i = 0; i < m.nodes.size(); ++i) EXPECT_TRUE(two.nodes[i] == m.nodes[i]);
 }
 
 }  // namespace
