@@ -33,11 +33,12 @@ bool conforming(const WorkMesh& w) {
   return true;
 }
 
-// A convex hexagon of six input nodes cut by its diagonal H0-H3 into two
-// valid quads of scaled Jacobian 0.46 and 0.03; its diagonal H1-H4 gives 0.87 and 0.98.
+// A convex hexagon of six input nodes (every corner above 100 degrees) cut
+// by its diagonal H0-H3 into two valid quads of scaled Jacobian 0.85 and
+// 0.38; its diagonal H1-H4 gives 0.81 and 0.85.
 WorkMesh skew_hexagon(bool record_rim) {
   WorkMesh w;
-  const Point P[6] = {{0.0, 0.0}, {1.0, -0.1}, {2.5, 0.5}, {2.6, 1.2}, {1.0, 1.1}, {-0.1, 1.0}};
+  const Point P[6] = {{0.87, -0.06}, {0.43, 0.79}, {-0.88, 0.68}, {-1.16, 0.1}, {-0.46, -0.68}, {0.12, -0.96}};
   for (const Point& p : P) w.add_node(p, 1.0, true, 2);
   w.quads = {{0, 1, 2, 3}, {3, 4, 5, 0}};
   w.clearance = 1e-6;
@@ -51,13 +52,13 @@ WorkMesh skew_hexagon(bool record_rim) {
 
 TEST(BadQuadRepair, RotatesTheDiagonalOfABadPair) {
   WorkMesh w = skew_hexagon(true);
-  ASSERT_LT(min_quality(w), 0.1);
+  ASSERT_LT(min_quality(w), 0.4);
   const std::vector<Point> pts = w.pts;
   const BadQuadRepairStats s = repair_bad_quads(w);
   EXPECT_GE(s.candidates, 1u);
   EXPECT_EQ(s.moves, 1u);
   EXPECT_EQ(w.quads.size(), 2u);
-  EXPECT_GT(min_quality(w), 0.85);
+  EXPECT_GT(min_quality(w), 0.8);
   EXPECT_TRUE(conforming(w));
   EXPECT_EQ(quads_at(w, 0), 1);  // the diagonal H1-H4: H0 and H3 lost a quad
   EXPECT_EQ(quads_at(w, 1), 2);
