@@ -108,7 +108,8 @@ std::vector<StageReport> with_flat_insertions(WorkMesh& work, const MeshOptions&
   }
   // Then the quads still below 0.5: a rotation or re-placement at each
   // (src/cleanup/bad_quad_repair.hpp), counted in this stage's moves.
-  r.moves += repair_bad_quads(work).moves;
+  // (none when the stage's minimum is already at the limit: no scan of every quad then).
+  if (r.moves > 0 || !(r.min_sj_before >= 0.5)) r.moves += repair_bad_quads(work).moves;
   r.min_sj_after = r.moves > 0 ? min_scaled_jacobian(work, options.threads) : r.min_sj_before;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   stages.push_back(r);
