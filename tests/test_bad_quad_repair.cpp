@@ -115,9 +115,10 @@ TEST(BadQuadRepair, LeavesAGoodMeshAlone) {
 }
 
 // End to end on the graded ellipse of our own
-// (tests/data/quality/graded_ellipse.poly): main (6250288) leaves 4 quads
-// below scaled Jacobian 0.5 (min 0.367); the repair mends one of them
-// without lowering the minimum, the same mesh with 2 threads.
+// (tests/data/quality/graded_ellipse.poly): with the graded split-line
+// nodes (session 8) the pipeline without the repair leaves 6 quads below
+// scaled Jacobian 0.5 (min 0.4078); the repair mends two of them and raises
+// the minimum to 0.4099, the same mesh with 2 threads.
 TEST(BadQuadRepair, GradedEllipseEndToEnd) {
   const Domain d = quadsplit::read_poly(std::string(QUADSPLIT_TEST_DATA) + "/quality/graded_ellipse.poly");
   MeshOptions o;
@@ -125,8 +126,8 @@ TEST(BadQuadRepair, GradedEllipseEndToEnd) {
   const QuadMesh m = quadsplit::mesh(d, o);
   EXPECT_TRUE(quadsplit::check_mesh(m, d).ok());
   const std::vector<double> sj = quadsplit::scaled_jacobians(m);
-  EXPECT_LE(std::count_if(sj.begin(), sj.end(), [](double x) { return x < 0.5; }), 3);
-  EXPECT_GE(quadsplit::summarize_quality(m).min_scaled_jacobian, 0.367);
+  EXPECT_LE(std::count_if(sj.begin(), sj.end(), [](double x) { return x < 0.5; }), 4);
+  EXPECT_GE(quadsplit::summarize_quality(m).min_scaled_jacobian, 0.409);
   o.threads = 2;
   const QuadMesh two = quadsplit::mesh(d, o);
   EXPECT_EQ(two.quads, m.quads);
