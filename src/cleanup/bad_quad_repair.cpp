@@ -166,7 +166,9 @@ class Repairer : public LocalEdit {
         return false;
       }
     } else {
-      const auto [t, k] = sides_[static_cast<std::size_t>((option - 1) >> 1)];
+      // (Plain copies, not a structured binding: clang 14, the fuzz build's compiler, cannot capture one.)
+      const std::int32_t t = sides_[static_cast<std::size_t>((option - 1) >> 1)].first;
+      const int k = sides_[static_cast<std::size_t>((option - 1) >> 1)].second;
       const int s = 1 + ((option - 1) & 1);
       std::array<NodeId, 6> H{};
       std::int32_t other = -1;
