@@ -281,6 +281,7 @@ KEPT_SECTIONS = (
     "## Session 7 (branch perf7)",
     "## Session 7b (branch perf7b)",
     "## Session 7, after all merges (main 186c0fe)",
+    "## Session 8, after all merges (perf8m, perf8s)",
 )
 
 
