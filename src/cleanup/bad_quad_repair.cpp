@@ -215,7 +215,7 @@ BadQuadRepairStats repair_bad_quads(WorkMesh& work, int max_irregular, std::size
     if (quality(work, work.quads[q]) < kSineLimit) bad.push_back(static_cast<std::int32_t>(q));
   if (bad.empty()) return stats;
   if (bad.size() > max_candidates) bad.resize(max_candidates);
-  Repairer rep(work, std::min(std::max<std::size_t>(work.quads.size() / 4, 64), max_attempts));
+  Repairer rep(work, std::min(std::max<std::size_t>(work.quads.size() / 8, 64), max_attempts));
   for (int pass = 0; pass < 2; ++pass) {
     std::size_t made = 0;
     for (std::int32_t q : bad) {

@@ -27,7 +27,7 @@ struct BadQuadRepairStats {
 /// worst) is kept only if every such quad is valid, fewer are below 0.5,
 /// their worst is not lower and at most `max_irregular` more interior nodes
 /// are irregular; otherwise the mesh is restored exactly. The options tried
-/// (each a rewrite and a placement) are at most min(max(quads / 4, 64), `max_attempts`)
+/// (each a rewrite and a placement) are at most min(max(quads / 8, 64), `max_attempts`)
 /// in all, which bounds the cost (about 0.2 ms an option): a small mesh
 /// with many quads at sharp corners would otherwise pay seconds. No input node moves
 /// and no input edge is removed, so the mesh minimum never drops.
