@@ -19,19 +19,8 @@ namespace quadsplit::detail {
 namespace {
 
 using quadsplit::testing::min_quality;
+using quadsplit::testing::conforming;
 using quadsplit::testing::quads_at;
-
-bool conforming(const WorkMesh& w) {
-  std::set<std::pair<NodeId, NodeId>> seen;
-  for (const Quad& q : w.quads) {
-    for (int i = 0; i < 4; ++i)
-      for (int j = i + 1; j < 4; ++j)
-        if (q[i] == q[j]) return false;
-    for (int k = 0; k < 4; ++k)
-      if (!seen.insert({q[k], q[(k + 1) & 3]}).second) return false;
-  }
-  return true;
-}
 
 // A convex hexagon of six input nodes (every corner above 100 degrees) cut
 // by its diagonal H0-H3 into two valid quads of scaled Jacobian 0.85 and

@@ -22,21 +22,8 @@ namespace quadsplit::detail {
 namespace {
 
 using quadsplit::testing::min_quality;
+using quadsplit::testing::conforming;
 using quadsplit::testing::quads_at;
-
-// A conforming mesh: no directed edge twice (two quads on one side of an edge,
-// or a quad folded over one) and every quad's four nodes distinct.
-bool conforming(const WorkMesh& w) {
-  std::set<std::pair<NodeId, NodeId>> seen;
-  for (const Quad& q : w.quads) {
-    for (int i = 0; i < 4; ++i)
-      for (int j = i + 1; j < 4; ++j)
-        if (q[i] == q[j]) return false;
-    for (int k = 0; k < 4; ++k)
-      if (!seen.insert({q[k], q[(k + 1) & 3]}).second) return false;
-  }
-  return true;
-}
 
 // The hexagon b, p, x, y, q, r (counter-clockwise) cut by p-q: the input
 // vertex b (170 degrees) is a corner of (b, p, q, r) only; y and q are no
