@@ -13,6 +13,7 @@
 #include "cleanup/bad_quad_repair.hpp"
 #include "core/work_mesh.hpp"
 #include "quadsplit/quadsplit.hpp"
+#include "support/quad_mesh_checks.hpp"
 #include "support/work_mesh_checks.hpp"
 
 namespace quadsplit::detail {
@@ -119,9 +120,7 @@ TEST(BadQuadRepair, GradedEllipseEndToEnd) {
   EXPECT_GE(quadsplit::summarize_quality(m).min_scaled_jacobian, 0.409);
   o.threads = 2;
   const QuadMesh two = quadsplit::mesh(d, o);
-  EXPECT_EQ(two.quads, m.quads);
-  ASSERT_EQ(two.nodes.size(), m.nodes.size());
-  for (std::size_t i = 0; i < m.nodes.size(); ++i) EXPECT_TRUE(two.nodes[i] == m.nodes[i]);
+  EXPECT_TRUE(quadsplit::testing::same_mesh(two, m));
 }
 
 }  // namespace

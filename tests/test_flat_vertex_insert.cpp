@@ -16,6 +16,7 @@
 #include "quadsplit/quadsplit.hpp"
 #include "core/work_mesh.hpp"
 #include "smooth/ring_quality.hpp"
+#include "support/quad_mesh_checks.hpp"
 #include "support/work_mesh_checks.hpp"
 
 namespace quadsplit::detail {
@@ -171,9 +172,7 @@ TEST(FlatVertexInsert, LensVertexGetsASecondQuadEndToEnd) {
     }
     o.threads = 2;
     const QuadMesh two = quadsplit::mesh(d, o);
-    EXPECT_EQ(two.quads, m.quads);
-    ASSERT_EQ(two.nodes.size(), m.nodes.size());
-    for (std::size_t i = 0; i < m.nodes.size(); ++i) EXPECT_TRUE(two.nodes[i] == m.nodes[i]);
+    EXPECT_TRUE(quadsplit::testing::same_mesh(two, m));
   }
 }
 
@@ -194,9 +193,7 @@ TEST(InputEdges, GradedEllipseChordsRotateEndToEnd) {
     EXPECT_GE(quadsplit::summarize_quality(m).min_scaled_jacobian, variants ? 0.35 : 0.3) << variants;
     o.threads = 2;
     const QuadMesh two = quadsplit::mesh(d, o);
-    EXPECT_EQ(two.quads, m.quads);
-    ASSERT_EQ(two.nodes.size(), m.nodes.size());
-    for (std::size_t i = 0; i < m.nodes.size(); ++i) EXPECT_TRUE(two.nodes[i] == m.nodes[i]);
+    EXPECT_TRUE(quadsplit::testing::same_mesh(two, m));
   }
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "quadsplit/quadsplit.hpp"
+#include "support/quad_mesh_checks.hpp"
 
 namespace {
 
@@ -38,12 +39,7 @@ QuadMesh mesh_with(const Domain& d, bool variants, int threads = 1) {
   return quadsplit::mesh(d, o);
 }
 
-bool same_mesh(const QuadMesh& a, const QuadMesh& b) {
-  if (a.quads != b.quads || a.nodes.size() != b.nodes.size()) return false;
-  for (std::size_t i = 0; i < a.nodes.size(); ++i)
-    if (a.nodes[i].x != b.nodes[i].x || a.nodes[i].y != b.nodes[i].y) return false;
-  return true;
-}
+using quadsplit::testing::same_mesh;
 
 const std::vector<std::string> kSmallExamples = {"bracket.json",        "circle.json",
                                                  "rectangle_hole_leader.json", "square_graded.json",
