@@ -270,9 +270,21 @@ std::optional<SixNodePatch> resolve_six_node_loop(const std::array<Point, 6>& p,
   const double eps = clearance;
   // A patch of scaled Jacobian above kNearlyPerfect is taken at once.
   std::optional<SixNodePatch> best = best_simple(p, eps, kNearlyPerfect);
-  if (!best || !(best->min_quality > 0.3))
+  if (!best || !(best->min_quality > 0.3)) {
+    std::optional<SixNodePatch> split;
     for (int r = 0; r < 6; ++r)
-      if (auto c = split_through(rotated(p, r), eps)) keep_best(best, unrotate(*c, r));
+      if (auto c = split_through(rotated(p, r), eps)) keep_best(split, unrotate(*c, r));
+    if (!best) {
+      best = split;
+    } else if (split && split->min_quality > best->min_quality) {
+      // A hopeless simple patch (a needle corner) keeps its few quads unless
+      // the 4-1-1 patch is good throughout (six_node.hpp).
+      const double reachable = split->min_quality;
+      if (!(best->min_quality < kSplitThroughHopeless) || split->min_quality > kSplitThroughGood) best = split;
+      best->reachable_quality = reachable;
+    }
+  }
+  if (best && best->reachable_quality < best->min_quality) best->reachable_quality = best->min_quality;
   return best;
 }
 

@@ -37,6 +37,10 @@ struct SixNodePatch {
   FixedList<Point, 6> new_points;
   FixedList<std::array<int, 4>, 8> quads;
   double min_quality = -1.0;  ///< smallest scaled Jacobian of its quads
+  /// The highest minimum any pattern reaches for the loop (at least
+  /// min_quality; resolve_six_node_loop may keep a patch with a lower minimum
+  /// and fewer new nodes): what the split search asks of a 6-node half.
+  double reachable_quality = -1.0;
 };
 
 /// The best valid resolution of a counter-clockwise 6-node loop, trying every
@@ -44,12 +48,20 @@ struct SixNodePatch {
 /// 1-1-1-1-1-1), a centre node joined to every other node (2-2-2, 2-2-1-1),
 /// two interior nodes along a long side (3-1-1-1, 3-2-1), and a cut from a
 /// node to its opposite with two nodes on it into two such loops (4-1-1).
+/// Best: the highest minimum scaled Jacobian, except that where the simple
+/// patterns stay below kSplitThroughHopeless (a corner of about 6 degrees or
+/// less that no pattern can widen) the 4-1-1 patch is taken only if all its
+/// quads reach kSplitThroughGood: otherwise it spreads that corner into eight
+/// poor quads around six new nodes (docs/quality.md, "Session 9 (qual9a)").
 /// Empty if no pattern gives strictly convex quads whose corners keep at
 /// least `clearance` from their other edges.
+inline constexpr double kSplitThroughHopeless = 0.1;
+inline constexpr double kSplitThroughGood = 0.5;
 std::optional<SixNodePatch> resolve_six_node_loop(const std::array<Point, 6>& p, double clearance);
 
-/// Whether resolve_six_node_loop(p, clearance) would give a patch of quality
-/// above min_quality (which must be below 0.3); stops at the first such pattern.
+/// Whether resolve_six_node_loop(p, clearance) would give a patch whose
+/// reachable_quality is above min_quality (which must be below 0.3); stops at
+/// the first such pattern.
 bool six_node_loop_resolvable(const std::array<Point, 6>& p, double clearance, double min_quality);
 
 /// The ring tried when the table's best is poor: one new point inside each
