@@ -62,7 +62,9 @@ std::vector<NodeId> place_line_nodes(WorkMesh& work, const Walk& walk, NodeId a,
 bool resolve_six(const Walk& walk, WorkMesh& work) {
   std::array<Point, 6> p;
   for (int i = 0; i < 6; ++i) p[i] = work.pts[walk[i]];
-  const std::optional<SixNodePatch>& simple = resolve_six_node_loop_cached(p, work.clearance);
+  std::array<bool, 6> fixed{};
+  for (int i = 0; i < 6; ++i) fixed[i] = work.fixed[walk[i]] != 0;
+  const std::optional<SixNodePatch>& simple = resolve_six_node_loop_cached(p, work.clearance, fixed);
   if (!simple) return false;
   const std::optional<SixNodePatch> ring =
       six_node_ring_enabled() ? six_node_ring_patch(p, work.clearance, *simple) : std::nullopt;

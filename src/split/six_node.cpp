@@ -266,26 +266,67 @@ std::optional<SixNodePatch> split_through(const std::array<Point, 6>& p, double 
 
 }  // namespace
 
-std::optional<SixNodePatch> resolve_six_node_loop(const std::array<Point, 6>& p, double clearance) {
+namespace {
+
+// The best patch (highest minimum), and the simple patch it beat where that
+// is the choice resolve_six_node_loop(p, clearance, fixed) may keep instead.
+struct SixNodeChoice {
+  std::optional<SixNodePatch> best, lean;
+};
+
+SixNodeChoice resolve_choice(const std::array<Point, 6>& p, double clearance) {
   const double eps = clearance;
+  SixNodeChoice choice;
   // A patch of scaled Jacobian above kNearlyPerfect is taken at once.
-  std::optional<SixNodePatch> best = best_simple(p, eps, kNearlyPerfect);
+  std::optional<SixNodePatch>& best = choice.best;
+  best = best_simple(p, eps, kNearlyPerfect);
   if (!best || !(best->min_quality > 0.3)) {
-    std::optional<SixNodePatch> split;
+    std::optional<SixNodePatch> simple = best;
     for (int r = 0; r < 6; ++r)
-      if (auto c = split_through(rotated(p, r), eps)) keep_best(split, unrotate(*c, r));
-    if (!best) {
-      best = split;
-    } else if (split && split->min_quality > best->min_quality) {
-      // A hopeless simple patch (a needle corner) keeps its few quads unless
-      // the 4-1-1 patch is good throughout (six_node.hpp).
-      const double reachable = split->min_quality;
-      if (!(best->min_quality < kSplitThroughHopeless) || split->min_quality > kSplitThroughGood) best = split;
-      best->reachable_quality = reachable;
-    }
+      if (auto c = split_through(rotated(p, r), eps)) keep_best(best, unrotate(*c, r));
+    if (simple && simple->min_quality < kSplitThroughHopeless && best->min_quality > simple->min_quality &&
+        !(best->min_quality > kSplitThroughGood))
+      choice.lean = std::move(simple);
   }
-  if (best && best->reachable_quality < best->min_quality) best->reachable_quality = best->min_quality;
-  return best;
+  return choice;
+}
+
+// Whether `lean` has a corner at a node that cannot move (a fixed loop node)
+// with a sine below `target`: no smoothing will lift it to what the other
+// patch gives.
+bool stuck_corner(const std::array<Point, 6>& p, const SixNodePatch& lean, const std::array<bool, 6>& fixed,
+                  double target) {
+  auto at = [&](int i) -> const Point& { return i < 6 ? p[i] : lean.new_points[i - 6]; };
+  for (const auto& q : lean.quads)
+    for (int k = 0; k < 4; ++k) {
+      const int i = q[k];
+      if (i >= 6 || !fixed[i]) continue;
+      const Point& a = at(q[(k + 3) % 4]);
+      const Point& b = at(i);
+      const Point& c = at(q[(k + 1) % 4]);
+      const double ux = c.x - b.x, uy = c.y - b.y, vx = a.x - b.x, vy = a.y - b.y;
+      const double sine = (ux * vy - uy * vx) / (std::hypot(ux, uy) * std::hypot(vx, vy));
+      if (!(sine >= target)) return true;
+    }
+  return false;
+}
+
+const std::optional<SixNodePatch>& choose(const std::array<Point, 6>& p, const SixNodeChoice& choice,
+                                          const std::array<bool, 6>& fixed) {
+  if (choice.lean && !stuck_corner(p, *choice.lean, fixed, choice.best->min_quality)) return choice.lean;
+  return choice.best;
+}
+
+}  // namespace
+
+std::optional<SixNodePatch> resolve_six_node_loop(const std::array<Point, 6>& p, double clearance) {
+  return resolve_choice(p, clearance).best;
+}
+
+std::optional<SixNodePatch> resolve_six_node_loop(const std::array<Point, 6>& p, double clearance,
+                                                  const std::array<bool, 6>& fixed) {
+  const SixNodeChoice choice = resolve_choice(p, clearance);
+  return choose(p, choice, fixed);
 }
 
 namespace {
@@ -324,7 +365,7 @@ struct CachedPatch {
   bool used = false;
   std::array<Point, 6> p{};
   double clearance = 0.0;
-  std::optional<SixNodePatch> patch;
+  SixNodeChoice choice;
 };
 
 std::uint64_t bits(double v) {
@@ -340,9 +381,8 @@ bool same_key(const CachedPatch& c, const std::array<Point, 6>& p, double cleara
   return true;
 }
 
-}  // namespace
 
-const std::optional<SixNodePatch>& resolve_six_node_loop_cached(const std::array<Point, 6>& p, double clearance) {
+const SixNodeChoice& resolve_choice_cached(const std::array<Point, 6>& p, double clearance) {
   constexpr std::size_t kEntries = 64;  // direct-mapped
   static thread_local std::array<CachedPatch, kEntries> cache;
   std::uint64_t h = bits(clearance);
@@ -352,9 +392,20 @@ const std::optional<SixNodePatch>& resolve_six_node_loop_cached(const std::array
     slot.used = true;
     slot.p = p;
     slot.clearance = clearance;
-    slot.patch = resolve_six_node_loop(p, clearance);
+    slot.choice = resolve_choice(p, clearance);
   }
-  return slot.patch;
+  return slot.choice;
+}
+
+}  // namespace
+
+const std::optional<SixNodePatch>& resolve_six_node_loop_cached(const std::array<Point, 6>& p, double clearance) {
+  return resolve_choice_cached(p, clearance).best;
+}
+
+const std::optional<SixNodePatch>& resolve_six_node_loop_cached(const std::array<Point, 6>& p, double clearance,
+                                                                const std::array<bool, 6>& fixed) {
+  return choose(p, resolve_choice_cached(p, clearance), fixed);
 }
 
 }  // namespace quadsplit::detail

@@ -37,31 +37,37 @@ struct SixNodePatch {
   FixedList<Point, 6> new_points;
   FixedList<std::array<int, 4>, 8> quads;
   double min_quality = -1.0;  ///< smallest scaled Jacobian of its quads
-  /// The highest minimum any pattern reaches for the loop (at least
-  /// min_quality; resolve_six_node_loop may keep a patch with a lower minimum
-  /// and fewer new nodes): what the split search asks of a 6-node half.
-  double reachable_quality = -1.0;
 };
+
+/// Below this minimum of the simple patterns, and where the 4-1-1 patch does
+/// not reach kSplitThroughGood, the choice with node flags (below) may keep the
+/// simple patch.
+inline constexpr double kSplitThroughHopeless = 0.1;
+inline constexpr double kSplitThroughGood = 0.5;
 
 /// The best valid resolution of a counter-clockwise 6-node loop, trying every
 /// rotation of each pattern: one cut into two quads (2-1-2-1, 2-1-1-1-1,
 /// 1-1-1-1-1-1), a centre node joined to every other node (2-2-2, 2-2-1-1),
 /// two interior nodes along a long side (3-1-1-1, 3-2-1), and a cut from a
 /// node to its opposite with two nodes on it into two such loops (4-1-1).
-/// Best: the highest minimum scaled Jacobian, except that where the simple
-/// patterns stay below kSplitThroughHopeless (a corner of about 6 degrees or
-/// less that no pattern can widen) the 4-1-1 patch is taken only if all its
-/// quads reach kSplitThroughGood: otherwise it spreads that corner into eight
-/// poor quads around six new nodes (docs/quality.md, "Session 9 (qual9a)").
 /// Empty if no pattern gives strictly convex quads whose corners keep at
 /// least `clearance` from their other edges.
-inline constexpr double kSplitThroughHopeless = 0.1;
-inline constexpr double kSplitThroughGood = 0.5;
 std::optional<SixNodePatch> resolve_six_node_loop(const std::array<Point, 6>& p, double clearance);
 
-/// Whether resolve_six_node_loop(p, clearance) would give a patch whose
-/// reachable_quality is above min_quality (which must be below 0.3); stops at
-/// the first such pattern.
+/// The same knowing which loop nodes can never move (`fixed`: input nodes).
+/// Where the simple patterns stay below kSplitThroughHopeless and the 4-1-1
+/// patch (a cut with two nodes, six new points, eight quads) beats them but
+/// stays below kSplitThroughGood, the simple patch is kept if its corners that
+/// are poorer than the 4-1-1 patch's minimum all lie at movable nodes (the
+/// loop's line nodes or its new points): the smoothing and clean-up straighten
+/// those, while the 4-1-1 patch spreads the poor corner into several bad quads
+/// around six new nodes in what is usually a creek one quad wide
+/// (docs/quality.md, "Session 9 (qual9a)"). Otherwise as above.
+std::optional<SixNodePatch> resolve_six_node_loop(const std::array<Point, 6>& p, double clearance,
+                                                  const std::array<bool, 6>& fixed);
+
+/// Whether resolve_six_node_loop(p, clearance) would give a patch of quality
+/// above min_quality (which must be below 0.3); stops at the first such pattern.
 bool six_node_loop_resolvable(const std::array<Point, 6>& p, double clearance, double min_quality);
 
 /// The ring tried when the table's best is poor: one new point inside each
@@ -103,5 +109,9 @@ namespace quadsplit::detail {
 /// exact points and clearance, so the result is always what
 /// resolve_six_node_loop(p, clearance) returns.
 const std::optional<SixNodePatch>& resolve_six_node_loop_cached(const std::array<Point, 6>& p, double clearance);
+
+/// resolve_six_node_loop(p, clearance, fixed) from the same memory.
+const std::optional<SixNodePatch>& resolve_six_node_loop_cached(const std::array<Point, 6>& p, double clearance,
+                                                                const std::array<bool, 6>& fixed);
 
 }  // namespace quadsplit::detail

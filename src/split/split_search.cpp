@@ -628,7 +628,7 @@ class SplitSearch {
       // a walk: resolve it in full, so that meshing it later finds the patch
       // (resolvable means exactly that its best patch beats the minimum).
       const std::optional<SixNodePatch>& patch = resolve_six_node_loop_cached(pts, work_.clearance);
-      return patch && patch->reachable_quality > min_half_quality_;
+      return patch && patch->min_quality > min_half_quality_;
     }
     return six_node_loop_resolvable(pts, work_.clearance, min_half_quality_);
   }
