@@ -9,6 +9,7 @@
 #include "core/work_mesh.hpp"
 #include "quadsplit/quadsplit.hpp"
 #include "geometry/convex_quad.hpp"
+#include "split/channel_ladder.hpp"
 #include "split/direct_quadrangulation.hpp"
 #include "split/free_node_placement.hpp"
 #include "split/triangle_fallback.hpp"
@@ -158,6 +159,63 @@ TEST(Regression, GapBelowCheckerToleranceMeshedWallToWall) {
   int in_gap = 0;
   for (const quadsplit::Point& p : mesh.nodes) in_gap += p.x > 0.4999999995 && p.x < 0.5000000005 && p.y > 0.3 && p.y < 0.7;
   EXPECT_EQ(in_gap, 0);
+}
+
+// touching_holes seeds 4865 and 2905: a channel 3 ulps wide (4865, at x =
+// 4.4e10, walls of 13 and 6 nodes, opening into a triangle) or 292 ulps wide
+// (2905, walls of 3 and 8 nodes) left a loop that no triangulation, no quads
+// from its own nodes and no placement of free nodes could do: MeshingError.
+// Now the loop is a ladder across the channel with one zigzag row of free
+// nodes (split/channel_ladder.hpp). The independent checker still reports
+// hanging nodes there: the inputs' own vertices lie within its tolerance
+// (1e-9 of the diagonal) of the other wall's segments.
+TEST(Regression, TouchingHolesUlpChannelLadder) {
+  for (const char* name : {"touching_holes_4865_channel_ladder.poly", "touching_holes_2905_channel_ladder.poly"}) {
+    const quadsplit::Domain domain = quadsplit::read_poly(kData + "/regressions/" + name);
+    quadsplit::QuadMesh mesh;
+    EXPECT_NO_THROW(mesh = quadsplit::mesh(domain)) << name;
+    EXPECT_TRUE(quadsplit::check_mesh(mesh, domain).ok()) << name;
+    EXPECT_GT(mesh.quads.size(), 100u) << name;
+  }
+}
+
+// The 14-node loop of seed 2905 that threw: walls 292 ulps apart at x =
+// -14219.19717158, one of 3 nodes (1..3) and one of 8 (5..12), a triangle at
+// the top (node 4) and a sliver at the bottom (13, 0). The ladder's quads
+// are strictly convex and cover the loop exactly once (their areas add up to
+// the loop's).
+TEST(Regression, ChannelLadderTilesUlpChannelLoop) {
+  const quadsplit::Point loop[] = {
+      {-14219.197181557316, 26423.944470026872}, {-14219.197171584563, 26423.936879708312},
+      {-14219.197171584563, 26424.417861663649}, {-14219.197171584563, 26424.898843618983},
+      {-14219.2581312107, 26424.837090613342},   {-14219.197171585094, 26424.803487439971},
+      {-14219.197171585094, 26424.639376704923}, {-14219.197171585094, 26424.475265969872},
+      {-14219.197171585094, 26424.311155234824}, {-14219.197171585094, 26424.311152641469},
+      {-14219.197171585094, 26424.205501839824}, {-14219.197171585094, 26424.09985103818},
+      {-14219.197171585094, 26423.994200236535}, {-14219.197180409323, 26423.987378375856}};
+  quadsplit::detail::WorkMesh work;
+  quadsplit::detail::Walk walk;
+  for (const quadsplit::Point& p : loop) walk.push_back(work.add_node(p, 0.1, true, 2));
+  ASSERT_TRUE(quadsplit::detail::channel_ladder(walk, work));
+  ASSERT_GT(work.quads.size(), 6u);
+  // Areas about the first node (small coordinates, little cancellation).
+  const quadsplit::Point o = loop[0];
+  auto twice_area = [&](const std::vector<quadsplit::Point>& p) {
+    long double a = 0;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const quadsplit::Point &u = p[k], &v = p[(k + 1) % p.size()];
+      a += static_cast<long double>(u.x - o.x) * (v.y - o.y) - static_cast<long double>(v.x - o.x) * (u.y - o.y);
+    }
+    return a;
+  };
+  long double covered = 0;
+  for (const auto& q : work.quads) {
+    const auto& p = work.pts;
+    EXPECT_TRUE(quadsplit::detail::strictly_convex(p[q[0]], p[q[1]], p[q[2]], p[q[3]]));
+    covered += twice_area({p[q[0]], p[q[1]], p[q[2]], p[q[3]]});
+  }
+  const long double whole = twice_area(std::vector<quadsplit::Point>(std::begin(loop), std::end(loop)));
+  EXPECT_NEAR(static_cast<double>(covered / whole), 1.0, 1e-6);
 }
 
 // A needle spike from the side of a unit square whose base is 2 ulps wide:

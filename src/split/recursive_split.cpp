@@ -19,6 +19,7 @@
 #include "geometry/convex_quad.hpp"
 #include "core/line_nodes.hpp"
 #include "quadsplit/errors.hpp"
+#include "split/channel_ladder.hpp"
 #include "split/direct_quadrangulation.hpp"
 #include "split/mapped_patch.hpp"
 #include "split/six_node.hpp"
@@ -168,7 +169,9 @@ void fallback(const Walk& walk, WorkMesh& work, SplitStats& stats, double diagon
   ++stats.fallbacks;
   // Channels under the checker's tolerance wall to wall first, if the rest then works.
   if (fallback_after_thin_cells(walk, work, diagonal)) return;
-  if (!quadrangulate_by_triangles(walk, work))
+  // A channel a few ulps wide between walls of different node counts: a
+  // ladder across it (channel_ladder.hpp), where all else failed.
+  if (!quadrangulate_by_triangles(walk, work) && !channel_ladder(walk, work))
     throw MeshingError("could not quadrangulate a loop of " + std::to_string(walk.size()) + " nodes",
                        "near " + describe(work.pts[walk[0]]));
 }
