@@ -300,3 +300,23 @@ TEST(Regression, BoundaryFanKeepsLeaderEdges) {
   EXPECT_TRUE(quadsplit::check_mesh(mesh, domain).ok());
   EXPECT_GT(mesh.quads.size(), 50u);
 }
+
+// touching_holes seed 5507: a 4 x 3 grid of rectangular holes whose first two
+// rows are 2.2e-8 apart (1.05e-8 of the diagonal, under the split clearance
+// of 2e-8 of the diagonal, above the checker's tolerance). Every quad holding
+// one of the slit's 2.2e-8 edges has a corner within the clearance of an
+// edge, so no split half or 6-node patch holding it was accepted: the loops
+// were split by corner cuts again and again (each adding two nodes) and
+// ended in the fallback, 3,430 quads for 84 input nodes (mean SJ 0.075,
+// 1.3 CPU s, over its stress bound). Each loop is now meshed with a
+// clearance of at most a quarter of its shortest edge (loop_clearance):
+// 149 quads, mean SJ 0.38.
+TEST(Regression, TouchingHoles5507SlitUnderClearanceFewQuads) {
+  const quadsplit::Domain domain =
+      quadsplit::read_poly(kData + "/regressions/touching_holes_5507_slit_clearance.poly");
+  ASSERT_EQ(domain.loops.size(), 13u);
+  const quadsplit::QuadMesh mesh = quadsplit::mesh(domain);
+  EXPECT_TRUE(quadsplit::check_mesh(mesh, domain).ok());
+  EXPECT_LT(mesh.quads.size(), 400u);
+  EXPECT_GT(quadsplit::summarize_quality(mesh).mean_scaled_jacobian, 0.25);
+}

@@ -1,1 +1,1 @@
-target_sources(quadsplit PRIVATE split_cost.cpp six_node.cpp split_search.cpp split_admissibility.cpp triangle_fallback.cpp direct_quadrangulation.cpp free_node_placement.cpp channel_ring.cpp recursive_split.cpp mapped_patch.cpp)
+target_sources(quadsplit PRIVATE split_cost.cpp six_node.cpp split_search.cpp split_admissibility.cpp triangle_fallback.cpp direct_quadrangulation.cpp free_node_placement.cpp channel_ring.cpp loop_clearance.cpp recursive_split.cpp mapped_patch.cpp)

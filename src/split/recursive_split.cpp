@@ -20,6 +20,7 @@
 #include "core/line_nodes.hpp"
 #include "quadsplit/errors.hpp"
 #include "split/direct_quadrangulation.hpp"
+#include "split/loop_clearance.hpp"
 #include "split/mapped_patch.hpp"
 #include "split/six_node.hpp"
 #include "split/split_search.hpp"
@@ -192,6 +193,7 @@ void split_loops(std::vector<Pending>& stack, WorkMesh& work, const MeshOptions&
       on_task(std::move(item));
       continue;
     }
+    const ScopedLoopClearance clearance(walk, work, diagonal);  // lower beside an edge shorter than it
     if (n == 4) {
       if (work.good_quad(walk[0], walk[1], walk[2], walk[3]) || thin_channel_quad(walk, work, diagonal))
         work.quads.push_back({walk[0], walk[1], walk[2], walk[3]});
