@@ -320,3 +320,18 @@ TEST(Regression, TouchingHoles5507SlitUnderClearanceFewQuads) {
   EXPECT_LT(mesh.quads.size(), 400u);
   EXPECT_GT(quadsplit::summarize_quality(mesh).mean_scaled_jacobian, 0.25);
 }
+
+// touching_holes seed 4748, at scale 1.3e-5: a rotated 3 x 4 grid of holes
+// whose corners lie 1.5e-14 apart (6.5e-10 of the diagonal, under the
+// independent checker's tolerance). With the loop clearance floored at 2e-9
+// of the diagonal (3e-14), a 24-node loop along the boundary with four such
+// edges was in no quad and no triangulation: MeshingError. Below 4 x that
+// floor the loop's own edge decides (down to 64 ulps).
+TEST(Regression, TouchingHoles4748NodesUnderCheckerToleranceMesh) {
+  const quadsplit::Domain domain =
+      quadsplit::read_poly(kData + "/regressions/touching_holes_4748_nodes_1e-14_apart.poly");
+  ASSERT_EQ(domain.loops.size(), 13u);
+  const quadsplit::QuadMesh mesh = quadsplit::mesh(domain);  // threw MeshingError
+  EXPECT_TRUE(quadsplit::check_mesh(mesh, domain).ok());
+  EXPECT_GT(mesh.quads.size(), 50u);
+}
