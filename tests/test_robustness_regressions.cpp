@@ -11,6 +11,7 @@
 #include "geometry/convex_quad.hpp"
 #include "split/direct_quadrangulation.hpp"
 #include "split/free_node_placement.hpp"
+#include "split/loop_clearance.hpp"
 #include "split/triangle_fallback.hpp"
 #include "support/adversarial_domains.hpp"
 
@@ -334,4 +335,24 @@ TEST(Regression, TouchingHoles4748NodesUnderCheckerToleranceMesh) {
   const quadsplit::QuadMesh mesh = quadsplit::mesh(domain);  // threw MeshingError
   EXPECT_TRUE(quadsplit::check_mesh(mesh, domain).ok());
   EXPECT_GT(mesh.quads.size(), 50u);
+}
+
+// loop_clearance's three regimes on a unit-diagonal walk (clearance 2e-8): a
+// loop of long edges keeps the clearance, a 2.2e-8 edge lowers it to a
+// quarter of itself, an edge between the checker's tolerance (1e-9) and
+// 8e-9 keeps the floor 2e-9, and one under the tolerance lowers it again.
+TEST(Regression, LoopClearanceFollowsShortestEdge) {
+  using quadsplit::detail::loop_clearance;
+  auto clearance_with_edge = [](double e) {
+    quadsplit::detail::WorkMesh w;
+    quadsplit::detail::Walk walk;
+    const quadsplit::Point ring[] = {{0, 0}, {0.5, 0}, {0.5, 0.5}, {0.5, 0.5 + e}, {0, 0.5 + e}};
+    for (const quadsplit::Point& p : ring) walk.push_back(w.add_node(p, 0.5, true, 2));
+    w.clearance = 2e-8;
+    return loop_clearance(walk, w, 1.0);
+  };
+  EXPECT_EQ(clearance_with_edge(0.25), 2e-8);
+  EXPECT_NEAR(clearance_with_edge(2.2e-8), 0.25 * 2.2e-8, 1e-15);  // the edge is 0.5 + e - 0.5, rounded
+  EXPECT_EQ(clearance_with_edge(4e-9), 2e-9);
+  EXPECT_NEAR(clearance_with_edge(4e-10), 1e-10, 1e-15);
 }

@@ -22,9 +22,12 @@ double loop_clearance(const Walk& walk, const WorkMesh& work, double diagonal) {
   if (!(c < h)) return h;
   const double floor = kMinLoopClearance * diagonal;
   if (c >= floor) return c;
-  // The loop's own edge is shorter than 4 x the floor (the input's nodes
-  // nearly touch): the floor would leave it in no quad again. Down to
-  // kLoopClearanceUlps units in the last place of the loop's coordinates.
+  if (shortest >= kCheckerTolerance * diagonal) return floor;
+  // The loop's own edge is under the checker's tolerance (the input's nodes
+  // nearly touch, the input itself fails the checker there): the floor would
+  // leave it in no quad again. Down to kLoopClearanceUlps units in the last
+  // place of the loop's coordinates. (An edge between the tolerance and
+  // 4 x the floor keeps the floor: lower, new nodes would hang.)
   return std::min(floor, std::max(c, kLoopClearanceUlps * DBL_EPSILON * magnitude));
 }
 

@@ -15,11 +15,11 @@ namespace quadsplit::detail {
 
 /// work.clearance, but at most kLoopClearanceEdgeShare of the loop's
 /// shortest edge, and not below kMinLoopClearance x `diagonal` (twice the
-/// independent checker's hanging-node tolerance of 1e-9 of the diagonal)
-/// unless the loop's own shortest edge is shorter than 4 times that (nodes
-/// of the input 1.5e-14 apart at scale 1e-5, touching_holes 4748: the input
-/// is then under the checker's tolerance anyway); then down to
-/// kLoopClearanceUlps ulps of the loop's largest coordinate. A loop without
+/// independent checker's hanging-node tolerance, kCheckerTolerance of the
+/// diagonal) unless the loop's own shortest edge is under that tolerance
+/// (nodes of the input 1.5e-14 apart at scale 1e-5, touching_holes 4748:
+/// the input already fails the checker there); then a quarter of that edge,
+/// down to kLoopClearanceUlps ulps of the loop's largest coordinate. A loop without
 /// an edge shorter than 4 x work.clearance keeps work.clearance exactly.
 /// O(walk size).
 double loop_clearance(const Walk& walk, const WorkMesh& work, double diagonal);
@@ -27,6 +27,7 @@ double loop_clearance(const Walk& walk, const WorkMesh& work, double diagonal);
 inline constexpr double kMinLoopClearance = 2e-9;
 inline constexpr double kLoopClearanceEdgeShare = 0.25;
 inline constexpr double kLoopClearanceUlps = 64.0;
+inline constexpr double kCheckerTolerance = 1e-9;
 
 /// While alive, work.clearance is loop_clearance(walk, work, diagonal);
 /// restored on destruction (also when meshing the loop throws).
