@@ -12,6 +12,7 @@
 #include "split/channel_ladder.hpp"
 #include "split/direct_quadrangulation.hpp"
 #include "split/free_node_placement.hpp"
+#include "split/loop_clearance.hpp"
 #include "split/triangle_fallback.hpp"
 #include "support/adversarial_domains.hpp"
 
@@ -357,4 +358,59 @@ TEST(Regression, BoundaryFanKeepsLeaderEdges) {
   const quadsplit::QuadMesh mesh = quadsplit::mesh(domain);  // threw "leader edge not a mesh edge"
   EXPECT_TRUE(quadsplit::check_mesh(mesh, domain).ok());
   EXPECT_GT(mesh.quads.size(), 50u);
+}
+
+// touching_holes seed 5507: a 4 x 3 grid of rectangular holes whose first two
+// rows are 2.2e-8 apart (1.05e-8 of the diagonal, under the split clearance
+// of 2e-8 of the diagonal, above the checker's tolerance). Every quad holding
+// one of the slit's 2.2e-8 edges has a corner within the clearance of an
+// edge, so no split half or 6-node patch holding it was accepted: the loops
+// were split by corner cuts again and again (each adding two nodes) and
+// ended in the fallback, 3,430 quads for 84 input nodes (mean SJ 0.075,
+// 1.3 CPU s, over its stress bound). Each loop is now meshed with a
+// clearance of at most a quarter of its shortest edge (loop_clearance):
+// 149 quads, mean SJ 0.38.
+TEST(Regression, TouchingHoles5507SlitUnderClearanceFewQuads) {
+  const quadsplit::Domain domain =
+      quadsplit::read_poly(kData + "/regressions/touching_holes_5507_slit_clearance.poly");
+  ASSERT_EQ(domain.loops.size(), 13u);
+  const quadsplit::QuadMesh mesh = quadsplit::mesh(domain);
+  EXPECT_TRUE(quadsplit::check_mesh(mesh, domain).ok());
+  EXPECT_LT(mesh.quads.size(), 400u);
+  EXPECT_GT(quadsplit::summarize_quality(mesh).mean_scaled_jacobian, 0.25);
+}
+
+// touching_holes seed 4748, at scale 1.3e-5: a rotated 3 x 4 grid of holes
+// whose corners lie 1.5e-14 apart (6.5e-10 of the diagonal, under the
+// independent checker's tolerance). With the loop clearance floored at 2e-9
+// of the diagonal (3e-14), a 24-node loop along the boundary with four such
+// edges was in no quad and no triangulation: MeshingError. Below 4 x that
+// floor the loop's own edge decides (down to 64 ulps).
+TEST(Regression, TouchingHoles4748NodesUnderCheckerToleranceMesh) {
+  const quadsplit::Domain domain =
+      quadsplit::read_poly(kData + "/regressions/touching_holes_4748_nodes_1e-14_apart.poly");
+  ASSERT_EQ(domain.loops.size(), 13u);
+  const quadsplit::QuadMesh mesh = quadsplit::mesh(domain);  // threw MeshingError
+  EXPECT_TRUE(quadsplit::check_mesh(mesh, domain).ok());
+  EXPECT_GT(mesh.quads.size(), 50u);
+}
+
+// loop_clearance's three regimes on a unit-diagonal walk (clearance 2e-8): a
+// loop of long edges keeps the clearance, a 2.2e-8 edge lowers it to a
+// quarter of itself, an edge between the checker's tolerance (1e-9) and
+// 8e-9 keeps the floor 2e-9, and one under the tolerance lowers it again.
+TEST(Regression, LoopClearanceFollowsShortestEdge) {
+  using quadsplit::detail::loop_clearance;
+  auto clearance_with_edge = [](double e) {
+    quadsplit::detail::WorkMesh w;
+    quadsplit::detail::Walk walk;
+    const quadsplit::Point ring[] = {{0, 0}, {0.5, 0}, {0.5, 0.5}, {0.5, 0.5 + e}, {0, 0.5 + e}};
+    for (const quadsplit::Point& p : ring) walk.push_back(w.add_node(p, 0.5, true, 2));
+    w.clearance = 2e-8;
+    return loop_clearance(walk, w, 1.0);
+  };
+  EXPECT_EQ(clearance_with_edge(0.25), 2e-8);
+  EXPECT_NEAR(clearance_with_edge(2.2e-8), 0.25 * 2.2e-8, 1e-15);  // the edge is 0.5 + e - 0.5, rounded
+  EXPECT_EQ(clearance_with_edge(4e-9), 2e-9);
+  EXPECT_NEAR(clearance_with_edge(4e-10), 1e-10, 1e-15);
 }
