@@ -14,6 +14,12 @@ namespace {
 
 using namespace local_edit;  // NOLINT: the shared rewrite tools
 
+// Placements of the three best rewrites get the wide placement too.
+constexpr std::size_t kWideRewrites = 3;
+// The budget's unit: about what one option (a rewrite and a wide
+// placement) of the repair before the screen cost, in quad evaluations.
+constexpr std::size_t kEvaluationsPerOption = 4000;
+
 double quality(const WorkMesh& w, const Quad& c) {
   return checked_quad_quality(w.pts[c[0]], w.pts[c[1]], w.pts[c[2]], w.pts[c[3]], w.clearance);
 }
@@ -21,30 +27,48 @@ double quality(const WorkMesh& w, const Quad& c) {
 class Repairer : public LocalEdit {
  public:
   Repairer(WorkMesh& w, std::size_t budget) : LocalEdit(w), budget_(budget) {}
-  bool spent() const { return budget_ == 0; }
+  bool spent() const { return evaluations_ >= budget_; }
+  std::size_t evaluations() const { return evaluations_; }
 
-  // The best option at quad q (0: placement only; then each rotation of
-  // sides()); kept if it pays.
+  // The best option at quad q (rewrite 0: none; then each rotation of
+  // sides()); kept if it pays. Every rewrite gets its own free nodes
+  // placed; the three best of those results (in the order better() gives)
+  // also get the wide placement, their free neighbours too (the costly
+  // half of the options: most rewrites cannot pay however they are placed).
   bool try_at(std::int32_t q, int max_irregular) {
     if (at_sharp_corner(q)) return false;
     sides_ = sides(q);
-    std::vector<NodeId> nodes = region(q);
-    const Judged before = judge(nodes);
+    set_region(q);
+    const Judged before = region_before_;
     if (!before.valid) return false;
+    // An option pays if fewer quads are below 0.5 and the worst is not lower.
+    const auto pays = [&](const Judged& j) {
+      return j.valid && j.irregular - before.irregular <= max_irregular && j.below < before.below &&
+             j.worst >= before.worst;
+    };
+    const int rewrites = 1 + 2 * static_cast<int>(sides_.size());
     Judged best = before;
-    int best_option = -1;
-    const int options = 2 * (1 + 2 * static_cast<int>(sides_.size()));
-    for (int option = 0; option < options && budget_ > 0; ++option) {
-      --budget_;
+    int best_option = -1;  // 2 rewrite + wide
+    const auto consider = [&](int option) {
       Judged j;
-      if (!attempt(q, option, nodes, j)) continue;
+      if (!attempt(q, option >> 1, (option & 1) != 0, best_option >= 0 ? &best : nullptr, pays, j)) return false;
       undo();
-      if (j.valid && j.irregular - before.irregular <= max_irregular && better(j, best)) best = j, best_option = option;
-    }
-    const bool pays = best_option >= 0 && best.below < before.below && best.worst >= before.worst;
-    if (!pays) return false;
+      if (pays(j) && (best_option < 0 || better(j, best))) best = j, best_option = option;
+      if ((option & 1) == 0) ranked_.emplace_back(j, option >> 1);
+      return true;
+    };
+    ranked_.clear();
+    for (int r = 0; r < rewrites && !spent(); ++r) consider(2 * r);
+    std::stable_sort(ranked_.begin(), ranked_.end(), [](const auto& a, const auto& b) { return better(a.first, b.first); });
+    if (ranked_.size() > kWideRewrites) ranked_.resize(kWideRewrites);
+    for (std::size_t i = 0; i < ranked_.size() && !spent(); ++i) consider(2 * ranked_[i].second + 1);
+    if (best_option < 0) return false;
     Judged j;
-    attempt(q, best_option, nodes, j);
+    if (!attempt(q, best_option >> 1, (best_option & 1) != 0, nullptr, pays, j)) return false;
+    if (!pays(j)) {  // (the same steps as the option judged: never, but the mesh must stay valid)
+      undo();
+      return false;
+    }
     log_clear();
     return true;
   }
@@ -92,18 +116,51 @@ class Repairer : public LocalEdit {
   }
 
   // The nodes whose quads an option may change: the hexagons' nodes of
-  // sides_ and q's corners, and their free neighbours.
-  std::vector<NodeId> region(std::int32_t q) const {
-    std::vector<NodeId> nodes;
+  // sides_ and q's corners, and their free neighbours; and the quads at
+  // them (the same set after any option: a rotation rewrites two of them
+  // and gives a hexagon node new neighbours in the hexagon only), judged
+  // before any option.
+  void set_region(std::int32_t q) {
+    nodes_.clear();
     std::array<NodeId, 6> H{};
     std::int32_t other = -1;
     for (const auto& [t, k] : sides_)
-      if (hexagon(t, k, H, other)) nodes.insert(nodes.end(), H.begin(), H.end());
-    for (NodeId v : w_.quads[q]) nodes.push_back(v);
-    for (NodeId v : free_ring(nodes)) nodes.push_back(v);
-    std::sort(nodes.begin(), nodes.end());
-    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-    return nodes;
+      if (hexagon(t, k, H, other)) nodes_.insert(nodes_.end(), H.begin(), H.end());
+    for (NodeId v : w_.quads[q]) nodes_.push_back(v);
+    for (NodeId v : free_ring(nodes_)) nodes_.push_back(v);
+    std::sort(nodes_.begin(), nodes_.end());
+    nodes_.erase(std::unique(nodes_.begin(), nodes_.end()), nodes_.end());
+    quads_.clear();
+    irregular_.assign(nodes_.size(), 0);
+    Judged& j = region_before_;
+    j = Judged{};
+    for (std::size_t i = 0; i < nodes_.size(); ++i) {
+      const NodeId v = nodes_[i];
+      quads_.insert(quads_.end(), inc(v).begin(), inc(v).end());
+      irregular_[i] = irregular(v) ? 1 : 0;
+      j.irregular += irregular_[i];
+    }
+    std::sort(quads_.begin(), quads_.end());
+    quads_.erase(std::unique(quads_.begin(), quads_.end()), quads_.end());
+    for (std::int32_t t : quads_) {
+      const double sj = quality(w_, w_.quads[t]);
+      if (sj <= 0.0) j.valid = false;
+      j.worst = std::min(j.worst, sj);
+      j.below += sj < kSineLimit ? 1 : 0;
+    }
+    sj_.assign(quads_.size(), 0.0);
+    evaluations_ += quads_.size();
+  }
+  // An interior node in other than four quads.
+  bool irregular(NodeId v) const { return inc(v).size() != 4 && interior(v); }
+  // The irregular count of the region now, from the nodes the rewrite changed.
+  int irregular_now() const {
+    int n = region_before_.irregular;
+    for (NodeId v : changed_) {
+      const auto i = static_cast<std::size_t>(std::lower_bound(nodes_.begin(), nodes_.end(), v) - nodes_.begin());
+      n += (irregular(v) ? 1 : 0) - irregular_[i];
+    }
+    return n;
   }
 
   // The free interior nodes among `seeds` and their neighbours.
@@ -150,17 +207,79 @@ class Repairer : public LocalEdit {
     return true;
   }
 
-  // Option o: rewrite o / 2 (0: none; 2 i + 1 + d: sides_[i] to its diagonal
-  // d), its free nodes placed alone (o even) or with their free neighbours.
-  bool attempt(std::int32_t q, int o, const std::vector<NodeId>& nodes, Judged& out) {
-    const int option = o >> 1;
-    const bool wide = (o & 1) != 0;
+  // The screen before an option's placement. A quad of the region none of
+  // whose corners moves keeps its quality; one with a corner whose node and
+  // both neighbours stay keeps that corner's sine, which bounds its quality
+  // from above. So the placement can leave no fewer quads below 0.5 than
+  // these bounds say and no higher worst, and the irregular count is the
+  // rewrite's. False if the option could then neither pay nor beat `best`
+  // (if set): its placement is skipped. Keeps the fixed quads' values in sj_.
+  template <class Pays>
+  bool hopeful(const Judged* best, const Pays& pays) {
+    std::sort(moved_.begin(), moved_.end());
+    moved_.erase(std::unique(moved_.begin(), moved_.end()), moved_.end());
+    const auto moves = [&](NodeId v) { return std::binary_search(moved_.begin(), moved_.end(), v); };
+    Judged bound;  // below: a lower bound; worst: an upper bound
+    bound.irregular = irregular_now();
+    evaluations_ += quads_.size();
+    for (std::size_t i = 0; i < quads_.size(); ++i) {
+      const Quad& c = w_.quads[quads_[i]];
+      const bool m[4] = {moves(c[0]), moves(c[1]), moves(c[2]), moves(c[3])};
+      double ub = 2.0;
+      if (!m[0] && !m[1] && !m[2] && !m[3]) {
+        ub = quality(w_, c);
+        sj_[i] = ub;  // final: not computed again after the placement
+      } else {
+        sj_[i] = -INFINITY;  // computed after the placement
+        for (int k = 0; k < 4; ++k) {
+          if (m[k] || m[(k + 1) & 3] || m[(k + 3) & 3]) continue;
+          const Point &p = w_.pts[c[k]], &a = w_.pts[c[(k + 1) & 3]], &b = w_.pts[c[(k + 3) & 3]];
+          const double ix = p.x - b.x, iy = p.y - b.y, ox = a.x - p.x, oy = a.y - p.y;
+          ub = std::min(ub, (ix * oy - iy * ox) / (std::sqrt(ix * ix + iy * iy) * std::sqrt(ox * ox + oy * oy)));
+        }
+      }
+      if (!(ub > 0.0)) return false;  // invalid, wherever the free nodes go
+      bound.worst = std::min(bound.worst, ub);
+      bound.below += ub < kSineLimit - 1e-12 ? 1 : 0;
+    }
+    bound.worst += 1e-12;  // (a corner's sine by other arithmetic than the quad's)
+    if (!pays(bound)) return false;
+    if (best == nullptr) return true;
+    if (bound.below != best->below) return bound.below < best->below;
+    if (bound.irregular != best->irregular) return bound.irregular < best->irregular;
+    return bound.worst > best->worst + 1e-12;
+  }
+
+  // The region after a placement that hopeful() let through.
+  Judged judge_placed() {
+    Judged j;
+    j.irregular = irregular_now();
+    evaluations_ += quads_.size();
+    for (std::size_t i = 0; i < quads_.size(); ++i) {
+      const double sj = sj_[i] == -INFINITY ? quality(w_, w_.quads[quads_[i]]) : sj_[i];
+      if (sj <= 0.0) j.valid = false;
+      j.worst = std::min(j.worst, sj);
+      j.below += sj < kSineLimit ? 1 : 0;
+    }
+    return j;
+  }
+
+  // Rewrite `option` (0: none; 2 i + 1 + d: sides_[i] to its diagonal d),
+  // then up to three rounds of placement of its free nodes (without a
+  // rewrite: q's free corners), `wide`: with their free neighbours. The
+  // screen is the wide one either way (a rewrite it lets through may need
+  // the wide placement). False (the mesh as it was) if the option cannot be
+  // made or hopeful() rejects it.
+  template <class Pays>
+  bool attempt(std::int32_t q, int option, bool wide, const Judged* best, const Pays& pays, Judged& out) {
     begin_log();
     moved_.clear();
+    changed_.clear();
+    own_.clear();
     if (option == 0) {
       for (NodeId v : w_.quads[q])
-        if (!w_.fixed[v] && interior(v)) moved_.push_back(v);
-      if (wide) moved_ = free_ring(w_.quads[q]);
+        if (!w_.fixed[v] && interior(v)) own_.push_back(v);
+      moved_ = free_ring(w_.quads[q]);
       if (moved_.empty()) {
         undo();
         return false;
@@ -192,17 +311,38 @@ class Repairer : public LocalEdit {
       for (std::int32_t u : {t, other})
         for (NodeId v : w_.quads[u]) mut(v).push_back(u);
       for (NodeId v : H)
-        if (!w_.fixed[v] && interior(v)) moved_.push_back(v);
-      if (wide) moved_ = free_ring(H);
+        if (!w_.fixed[v] && interior(v)) own_.push_back(v);
+      moved_ = free_ring(H);
+      changed_.assign(H.begin(), H.end());
     }
-    for (int round = 0; round < 3; ++round)
+    if (!hopeful(best, pays)) {
+      undo();
+      return false;
+    }
+    if (!wide) {
+      moved_ = own_;
+      std::sort(moved_.begin(), moved_.end());
+    }
+    // Three rounds, or fewer: a round that moves no node ends it (the next would do the same).
+    for (int round = 0; round < 3; ++round) {
+      const std::size_t moves = old_points_.size();
       for (NodeId v : moved_) place(v);
-    out = judge(nodes);
+      if (old_points_.size() == moves) break;
+    }
+    out = judge_placed();
     return true;
   }
 
   std::vector<std::pair<std::int32_t, int>> sides_;  // of the quad being repaired
-  std::size_t budget_;                                // attempts left
+  std::vector<NodeId> nodes_;                         // its region (sorted)
+  std::vector<std::uint8_t> irregular_;               // per node of nodes_: irregular before any option
+  std::vector<std::int32_t> quads_;                   // the quads at nodes_ (sorted)
+  std::vector<double> sj_;                            // per quad of quads_ in an option (-inf: after the placement)
+  Judged region_before_;                              // the region before any option
+  std::vector<NodeId> changed_;                       // the nodes whose quads the option's rewrite changed
+  std::vector<NodeId> own_;                           // the rewrite's free nodes (q's free corners without one)
+  std::vector<std::pair<Judged, int>> ranked_;        // rewrites by their own placement
+  std::size_t budget_;                                // quad evaluations in all
 };
 
 }  // namespace
@@ -215,7 +355,7 @@ BadQuadRepairStats repair_bad_quads(WorkMesh& work, int max_irregular, std::size
     if (quality(work, work.quads[q]) < kSineLimit) bad.push_back(static_cast<std::int32_t>(q));
   if (bad.empty()) return stats;
   if (bad.size() > max_candidates) bad.resize(max_candidates);
-  Repairer rep(work, std::min(std::max<std::size_t>(work.quads.size() / 8, 64), max_attempts));
+  Repairer rep(work, std::min(std::max<std::size_t>(work.quads.size() / 8, 64), max_attempts) * kEvaluationsPerOption);
   for (int pass = 0; pass < 2; ++pass) {
     std::size_t made = 0;
     for (std::int32_t q : bad) {
@@ -227,6 +367,7 @@ BadQuadRepairStats repair_bad_quads(WorkMesh& work, int max_irregular, std::size
     stats.moves += made;
     if (made == 0) break;
   }
+  stats.evaluations = rep.evaluations();
   return stats;
 }
 

@@ -107,6 +107,7 @@ class LocalEdit {
     return over_[v] = std::vector<std::int32_t>(r.begin(), r.end());
   }
   std::vector<NodeId> moved_;  // nodes to place after a rewrite
+  std::size_t evaluations_ = 0;  // quad qualities place() has computed (what it costs)
 
   void begin_log() {
     log_nodes_ = w_.size();
@@ -202,15 +203,25 @@ class LocalEdit {
       }
       return false;
     };
-    const auto worst = [&]() {
+    // The worst over v's quads; it may stop at the first one at or below
+    // `stop` (a trial that only wins above that decides the same). The quad
+    // that stopped the last trial goes first: it most likely stops the next.
+    std::size_t lead = 0;
+    const auto worst = [&](double stop) {
       double m = 2.0;
-      for (std::int32_t q : quads) {
-        const Quad& Q = w_.quads[q];
+      for (std::size_t i = 0; i < quads.size(); ++i) {
+        const std::size_t at = lead + i < quads.size() ? lead + i : lead + i - quads.size();
+        const Quad& Q = w_.quads[quads[at]];
         m = std::min(m, placement_quality(w_.pts[Q[0]], w_.pts[Q[1]], w_.pts[Q[2]], w_.pts[Q[3]], w_.clearance));
+        ++evaluations_;
+        if (m <= stop) {
+          lead = at;
+          break;
+        }
       }
       return m;
     };
-    double best = worst();
+    double best = worst(-INFINITY);
     Point best_p = p0;
     for (double step = 0.25 * h; step > 0.01 * h; step *= 0.5)
       for (int walk = 0; walk < 4; ++walk) {
@@ -220,7 +231,7 @@ class LocalEdit {
           const Point p{c.x + step * d[0], c.y + step * d[1]};
           if (too_short(p)) continue;
           w_.pts[v] = p;
-          const double m = worst();
+          const double m = worst(best + 1e-9);
           if (m > best + 1e-9) best = m, best_p = p, improved = true;
         }
         w_.pts[v] = p0;
