@@ -12,6 +12,7 @@
 
 #include "cleanup/bad_quad_repair.hpp"
 #include "core/work_mesh.hpp"
+#include "smooth/ring_quality.hpp"
 #include "quadsplit/quadsplit.hpp"
 #include "support/quad_mesh_checks.hpp"
 #include "support/work_mesh_checks.hpp"
@@ -101,6 +102,72 @@ TEST(BadQuadRepair, LeavesAGoodMeshAlone) {
   const BadQuadRepairStats s = repair_bad_quads(w);
   EXPECT_EQ(s.candidates, 0u);
   EXPECT_EQ(s.moves, 0u);
+  for (std::size_t v = 0; v < pts.size(); ++v) EXPECT_EQ(w.pts[v].x, pts[v].x);
+}
+
+// An n x n grid of unit quads, its rim nodes input nodes and the others
+// free, with the free nodes at (3 i + 2, 3 j + 2) pushed by (-0.4, -0.4):
+// each leaves a quad with a 157 degree corner (scaled Jacobian 0.39).
+WorkMesh pushed_nodes_grid(int n) {
+  WorkMesh w;
+  for (int y = 0; y <= n; ++y)
+    for (int x = 0; x <= n; ++x) {
+      const bool rim = x == 0 || y == 0 || x == n || y == n;
+      const bool pushed = !rim && x % 3 == 2 && y % 3 == 2 && x < n - 1 && y < n - 1;
+      w.add_node({x - (pushed ? 0.4 : 0.0), y - (pushed ? 0.4 : 0.0)}, 1.0, rim, 4);
+    }
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const NodeId a = y * (n + 1) + x;
+      w.quads.push_back({a, a + 1, a + n + 2, a + n + 1});
+    }
+  w.clearance = 1e-6;
+  return w;
+}
+
+int below_half(const WorkMesh& w) {
+  int n = 0;
+  for (const Quad& q : w.quads)
+    n += checked_quad_quality(w.pts[q[0]], w.pts[q[1]], w.pts[q[2]], w.pts[q[3]], w.clearance) < 0.5 ? 1 : 0;
+  return n;
+}
+
+// Nine pushed nodes in a 12 x 12 grid (144 quads): the budget is that of
+// 64 options. Each bad quad has some 50 options (its corners' edges, two
+// diagonals each, two placements); tried in full, as before the screen,
+// the budget went on the first two or three bad quads. With the screen and
+// the wide placement for the best three rewrites only, it mends all nine.
+TEST(BadQuadRepair, MendsEveryPushedNodeWithinTheBudget) {
+  WorkMesh w = pushed_nodes_grid(12);
+  ASSERT_EQ(below_half(w), 9);
+  const double before = min_quality(w);
+  const BadQuadRepairStats s = repair_bad_quads(w);
+  EXPECT_GE(s.candidates, 1u);  // (a wide placement may mend a neighbour before its turn)
+  EXPECT_EQ(below_half(w), 0);
+  EXPECT_GE(min_quality(w), before);
+  EXPECT_TRUE(conforming(w));
+  EXPECT_LE(s.evaluations, 64u * 4000u + 4000u);  // the budget (one option may overrun it)
+  for (NodeId v = 0; v < static_cast<NodeId>(w.size()); ++v)
+    if (w.fixed[v]) {
+      EXPECT_EQ(w.pts[v].x, double(v % 13));
+      EXPECT_EQ(w.pts[v].y, double(v / 13));
+    }
+}
+
+// A bad quad whose 157 degree corner is an input node between two input
+// nodes: no placement can change that corner, so the screen skips every
+// option (no compass search runs) and the mesh stays as it was.
+TEST(BadQuadRepair, ScreensOptionsThatCannotPay) {
+  WorkMesh w = pushed_grid();
+  w.fixed[4] = 1;
+  w.fixed[1] = 0;  // free, but on the rim: never moved either
+  const std::vector<Point> pts = w.pts;
+  const std::vector<Quad> quads = w.quads;
+  const BadQuadRepairStats s = repair_bad_quads(w);
+  EXPECT_EQ(s.candidates, 1u);
+  EXPECT_EQ(s.moves, 0u);
+  EXPECT_EQ(w.quads, quads);
+  EXPECT_LT(s.evaluations, 20u);  // the region judged, no placement
   for (std::size_t v = 0; v < pts.size(); ++v) EXPECT_EQ(w.pts[v].x, pts[v].x);
 }
 

@@ -59,7 +59,11 @@ class Repairer : public LocalEdit {
     };
     ranked_.clear();
     for (int r = 0; r < rewrites && !spent(); ++r) consider(2 * r);
-    std::stable_sort(ranked_.begin(), ranked_.end(), [](const auto& a, const auto& b) { return better(a.first, b.first); });
+    // First the results that keep the worst (what the wide placement then has to add is a quad fewer below 0.5).
+    std::stable_sort(ranked_.begin(), ranked_.end(), [&](const auto& a, const auto& b) {
+      const bool ka = a.first.valid && a.first.worst >= before.worst, kb = b.first.valid && b.first.worst >= before.worst;
+      return ka != kb ? ka : better(a.first, b.first);
+    });
     if (ranked_.size() > kWideRewrites) ranked_.resize(kWideRewrites);
     for (std::size_t i = 0; i < ranked_.size() && !spent(); ++i) consider(2 * ranked_[i].second + 1);
     if (best_option < 0) return false;
