@@ -171,6 +171,35 @@ TEST(BadQuadRepair, ScreensOptionsThatCannotPay) {
   for (std::size_t v = 0; v < pts.size(); ++v) EXPECT_EQ(w.pts[v].x, pts[v].x);
 }
 
+// Six input nodes, a 2 x 1 rectangle whose long sides' midpoints stand out
+// by 0.15 (input edges along the rim), filled by three quads around a free
+// valence-3 node v: one of the quads has its corner at a midpoint (163
+// degrees, scaled Jacobian 0.29) wherever v goes, and no edge may be
+// rotated (v would keep two quads). Only the removal of v, the hexagon cut
+// between the two midpoints, mends it.
+TEST(BadQuadRepair, RemovesAValenceThreeNode) {
+  WorkMesh w;
+  const Point P[6] = {{0, 0}, {1, -0.15}, {2, 0}, {2, 1}, {1, 1.15}, {0, 1}};
+  for (const Point& p : P) w.add_node(p, 1.0, true, 2);
+  const NodeId v = w.add_node({1.0, 0.5}, 1.0, false, 4);
+  w.quads = {{v, 0, 1, 2}, {v, 2, 3, 4}, {v, 4, 5, 0}};
+  w.clearance = 1e-6;
+  std::vector<std::uint64_t> rim;
+  for (NodeId i = 0; i < 6; ++i) rim.push_back(WorkMesh::edge_key(i, (i + 1) % 6));
+  w.set_input_edges(rim);
+  ASSERT_GT(min_quality(w), 0.0);
+  ASSERT_LT(min_quality(w), 0.3);
+  const BadQuadRepairStats s = repair_bad_quads(w);
+  EXPECT_EQ(s.moves, 1u);
+  ASSERT_EQ(w.quads.size(), 2u);
+  EXPECT_GT(min_quality(w), 0.9);
+  EXPECT_TRUE(conforming(w));
+  EXPECT_EQ(quads_at(w, v), 0);
+  EXPECT_EQ(quads_at(w, 1), 2);  // the cut 1-4
+  EXPECT_EQ(quads_at(w, 4), 2);
+  EXPECT_EQ(quads_at(w, 0), 1);
+}
+
 // End to end on the graded ellipse of our own
 // (tests/data/quality/graded_ellipse.poly): with the graded split-line
 // nodes (session 8) the pipeline without the repair leaves 6 quads below

@@ -38,6 +38,12 @@ class Repairer : public LocalEdit {
   bool try_at(std::int32_t q, int max_irregular) {
     if (at_sharp_corner(q)) return false;
     sides_ = sides(q);
+    removals_.clear();
+    for (NodeId v : w_.quads[q]) {
+      std::array<NodeId, 6> H{};
+      std::array<std::int32_t, 3> T{};
+      if (star3(v, H, T)) removals_.push_back(v);
+    }
     set_region(q);
     const Judged before = region_before_;
     if (!before.valid) return false;
@@ -46,13 +52,15 @@ class Repairer : public LocalEdit {
       return j.valid && j.irregular - before.irregular <= max_irregular && j.below < before.below &&
              j.worst >= before.worst;
     };
-    const int rewrites = 1 + 2 * static_cast<int>(sides_.size());
+    const int rewrites = 1 + 2 * static_cast<int>(sides_.size()) + 3 * static_cast<int>(removals_.size());
     Judged best = before;
     int best_option = -1;  // 2 rewrite + wide
     const auto consider = [&](int option) {
       Judged j;
       if (!attempt(q, option >> 1, (option & 1) != 0, best_option >= 0 ? &best : nullptr, pays, j)) return false;
       undo();
+      // A removal is there to take an irregular node away: it may not add any.
+      if ((option >> 1) > 2 * static_cast<int>(sides_.size()) && j.irregular > before.irregular) return false;
       if (pays(j) && (best_option < 0 || better(j, best))) best = j, best_option = option;
       if ((option & 1) == 0) ranked_.emplace_back(j, option >> 1);
       return true;
@@ -130,6 +138,9 @@ class Repairer : public LocalEdit {
     std::int32_t other = -1;
     for (const auto& [t, k] : sides_)
       if (hexagon(t, k, H, other)) nodes_.insert(nodes_.end(), H.begin(), H.end());
+    std::array<std::int32_t, 3> T{};
+    for (NodeId v : removals_)
+      if (star3(v, H, T)) nodes_.insert(nodes_.end(), H.begin(), H.end());
     for (NodeId v : w_.quads[q]) nodes_.push_back(v);
     for (NodeId v : free_ring(nodes_)) nodes_.push_back(v);
     std::sort(nodes_.begin(), nodes_.end());
@@ -211,6 +222,43 @@ class Repairer : public LocalEdit {
     return true;
   }
 
+  // A free interior node v in three quads T (counter-clockwise) and the
+  // hexagon they fill, counter-clockwise: H[2 i] is the edge neighbour
+  // before T[i] around v, H[2 i + 1] the corner of T[i] opposite v. False
+  // if v is no such node or the hexagon's nodes are not distinct.
+  bool star3(NodeId v, std::array<NodeId, 6>& H, std::array<std::int32_t, 3>& T) const {
+    if (w_.fixed[v] || inc(v).size() != 3 || !interior(v)) return false;
+    std::int32_t t = inc(v)[0];
+    for (int i = 0; i < 3; ++i) {
+      const Quad& Q = w_.quads[t];
+      const int k = corner_of(Q, v);
+      T[static_cast<std::size_t>(i)] = t;
+      H[static_cast<std::size_t>(2 * i)] = Q[(k + 1) & 3];
+      H[static_cast<std::size_t>(2 * i + 1)] = Q[(k + 2) & 3];
+      t = edge(v, Q[(k + 3) & 3]).first;  // the next quad counter-clockwise: across v's edge to Q[k + 3]
+      if (t < 0) return false;
+    }
+    if (t != T[0]) return false;
+    for (int i = 0; i < 6; ++i)
+      for (int j = i + 1; j < 6; ++j)
+        if (H[i] == H[j]) return false;
+    return true;
+  }
+
+  // The cut H[s]-H[s+3] of a valence-3 node's hexagon: not an edge already,
+  // and the two edge neighbours off it (which lose a quad) keep one, an
+  // interior one three.
+  bool removal_allowed(const std::array<NodeId, 6>& H, int s) const {
+    const NodeId x = H[s], y = H[s + 3];
+    if (edge(x, y).first >= 0 || edge(y, x).first >= 0) return false;
+    for (int i = 0; i < 6; i += 2) {
+      if (i == s || i == s + 3) continue;
+      const std::size_t has = inc(H[i]).size();
+      if (has < 2 || (interior(H[i]) && has < 4)) return false;
+    }
+    return true;
+  }
+
   // The screen before an option's placement. A quad of the region none of
   // whose corners moves keeps its quality; one with a corner whose node and
   // both neighbours stay keeps that corner's sine, which bounds its quality
@@ -228,6 +276,10 @@ class Repairer : public LocalEdit {
     evaluations_ += quads_.size();
     for (std::size_t i = 0; i < quads_.size(); ++i) {
       const Quad& c = w_.quads[quads_[i]];
+      if (c[0] == c[1]) {  // removed
+        sj_[i] = 2.0;
+        continue;
+      }
       const bool m[4] = {moves(c[0]), moves(c[1]), moves(c[2]), moves(c[3])};
       double ub = 2.0;
       if (!m[0] && !m[1] && !m[2] && !m[3]) {
@@ -261,6 +313,7 @@ class Repairer : public LocalEdit {
     evaluations_ += quads_.size();
     for (std::size_t i = 0; i < quads_.size(); ++i) {
       const double sj = sj_[i] == -INFINITY ? quality(w_, w_.quads[quads_[i]]) : sj_[i];
+      if (sj_[i] == 2.0) continue;  // a removed quad
       if (sj <= 0.0) j.valid = false;
       j.worst = std::min(j.worst, sj);
       j.below += sj < kSineLimit ? 1 : 0;
@@ -288,6 +341,35 @@ class Repairer : public LocalEdit {
         undo();
         return false;
       }
+    } else if (option > 2 * static_cast<int>(sides_.size())) {
+      // Removal of the valence-3 node v: its hexagon cut by H[s]-H[s+3] into two quads, T[2] removed.
+      const int r = option - 1 - 2 * static_cast<int>(sides_.size());
+      const NodeId v = removals_[static_cast<std::size_t>(r / 3)];
+      const int s = r % 3;
+      std::array<NodeId, 6> H{};
+      std::array<std::int32_t, 3> T{};
+      if (!star3(v, H, T) || !removal_allowed(H, s)) {
+        undo();
+        return false;
+      }
+      for (NodeId u : H) save_inc(u);
+      save_inc(v);
+      set_quad(T[0], {H[s], H[s + 1], H[s + 2], H[s + 3]});
+      set_quad(T[1], {H[s + 3], H[(s + 4) % 6], H[(s + 5) % 6], H[s]});
+      set_quad(T[2], {v, v, v, v});  // removed (dropped at the end)
+      for (NodeId u : H) {
+        auto& l = mut(u);
+        l.erase(std::remove_if(l.begin(), l.end(), [&](std::int32_t x) { return x == T[0] || x == T[1] || x == T[2]; }),
+                l.end());
+      }
+      mut(v).clear();
+      for (std::int32_t u : {T[0], T[1]})
+        for (NodeId x : w_.quads[u]) mut(x).push_back(u);
+      for (NodeId u : H)
+        if (!w_.fixed[u] && interior(u)) own_.push_back(u);
+      moved_ = free_ring(H);
+      changed_.assign(H.begin(), H.end());
+      changed_.push_back(v);
     } else {
       // (Plain copies, not a structured binding: clang 14, the fuzz build's compiler, cannot capture one.)
       const std::int32_t t = sides_[static_cast<std::size_t>((option - 1) >> 1)].first;
@@ -344,6 +426,7 @@ class Repairer : public LocalEdit {
   std::vector<double> sj_;                            // per quad of quads_ in an option (-inf: after the placement)
   Judged region_before_;                              // the region before any option
   std::vector<NodeId> changed_;                       // the nodes whose quads the option's rewrite changed
+  std::vector<NodeId> removals_;                      // q's corners in three quads (free, interior)
   std::vector<NodeId> own_;                           // the rewrite's free nodes (q's free corners without one)
   std::vector<std::pair<Judged, int>> ranked_;        // rewrites by their own placement
   std::size_t budget_;                                // quad evaluations in all
@@ -363,7 +446,8 @@ BadQuadRepairStats repair_bad_quads(WorkMesh& work, int max_irregular, std::size
   for (int pass = 0; pass < 2; ++pass) {
     std::size_t made = 0;
     for (std::int32_t q : bad) {
-      if (!(quality(work, work.quads[q]) < kSineLimit)) continue;  // mended by an earlier move
+      const Quad& c = work.quads[q];
+      if (c[0] == c[1] || !(quality(work, c) < kSineLimit)) continue;  // removed or mended by an earlier move
       if (pass == 0) ++stats.candidates;
       if (rep.spent()) break;
       if (rep.try_at(q, max_irregular)) ++made;
@@ -372,6 +456,8 @@ BadQuadRepairStats repair_bad_quads(WorkMesh& work, int max_irregular, std::size
     if (made == 0) break;
   }
   stats.evaluations = rep.evaluations();
+  // The quads removed with a valence-3 node go (the others keep their order).
+  std::erase_if(work.quads, [](const Quad& c) { return c[0] == c[1]; });
   return stats;
 }
 
