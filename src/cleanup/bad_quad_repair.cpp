@@ -134,6 +134,7 @@ class Repairer : public LocalEdit {
   // before any option.
   void set_region(std::int32_t q) {
     nodes_.clear();
+    free_.clear();
     std::array<NodeId, 6> H{};
     std::int32_t other = -1;
     for (const auto& [t, k] : sides_)
@@ -149,12 +150,16 @@ class Repairer : public LocalEdit {
     irregular_.assign(nodes_.size(), 0);
     Judged& j = region_before_;
     j = Judged{};
+    std::vector<std::uint8_t> free(nodes_.size(), 0);
     for (std::size_t i = 0; i < nodes_.size(); ++i) {
       const NodeId v = nodes_[i];
       quads_.insert(quads_.end(), inc(v).begin(), inc(v).end());
-      irregular_[i] = irregular(v) ? 1 : 0;
+      const bool closed = interior(v);
+      irregular_[i] = closed && inc(v).size() != 4 ? 1 : 0;
+      free[i] = closed && !w_.fixed[v] ? 1 : 0;
       j.irregular += irregular_[i];
     }
+    free_ = std::move(free);
     std::sort(quads_.begin(), quads_.end());
     quads_.erase(std::unique(quads_.begin(), quads_.end()), quads_.end());
     for (std::int32_t t : quads_) {
@@ -178,12 +183,23 @@ class Repairer : public LocalEdit {
     return n;
   }
 
+  // A free interior node. Within the region from the flags set_region()
+  // kept: no rewrite here opens or closes a node's star, and a node it
+  // takes every quad from (a removal's) has none.
+  bool free_node(NodeId u) const {
+    if (!free_.empty()) {
+      const auto it = std::lower_bound(nodes_.begin(), nodes_.end(), u);
+      if (it != nodes_.end() && *it == u) return free_[static_cast<std::size_t>(it - nodes_.begin())] != 0 && !inc(u).empty();
+    }
+    return !w_.fixed[u] && interior(u);
+  }
+
   // The free interior nodes among `seeds` and their neighbours.
   template <class Nodes>
   std::vector<NodeId> free_ring(const Nodes& seeds) const {
     std::vector<NodeId> out;
     const auto take = [&](NodeId u) {
-      if (!w_.fixed[u] && interior(u)) out.push_back(u);
+      if (free_node(u)) out.push_back(u);
     };
     for (NodeId v : seeds) {
       take(v);
@@ -335,7 +351,7 @@ class Repairer : public LocalEdit {
     own_.clear();
     if (option == 0) {
       for (NodeId v : w_.quads[q])
-        if (!w_.fixed[v] && interior(v)) own_.push_back(v);
+        if (free_node(v)) own_.push_back(v);
       moved_ = free_ring(w_.quads[q]);
       if (moved_.empty()) {
         undo();
@@ -366,7 +382,7 @@ class Repairer : public LocalEdit {
       for (std::int32_t u : {T[0], T[1]})
         for (NodeId x : w_.quads[u]) mut(x).push_back(u);
       for (NodeId u : H)
-        if (!w_.fixed[u] && interior(u)) own_.push_back(u);
+        if (free_node(u)) own_.push_back(u);
       moved_ = free_ring(H);
       changed_.assign(H.begin(), H.end());
       changed_.push_back(v);
@@ -397,7 +413,7 @@ class Repairer : public LocalEdit {
       for (std::int32_t u : {t, other})
         for (NodeId v : w_.quads[u]) mut(v).push_back(u);
       for (NodeId v : H)
-        if (!w_.fixed[v] && interior(v)) own_.push_back(v);
+        if (free_node(v)) own_.push_back(v);
       moved_ = free_ring(H);
       changed_.assign(H.begin(), H.end());
     }
@@ -422,6 +438,7 @@ class Repairer : public LocalEdit {
   std::vector<std::pair<std::int32_t, int>> sides_;  // of the quad being repaired
   std::vector<NodeId> nodes_;                         // its region (sorted)
   std::vector<std::uint8_t> irregular_;               // per node of nodes_: irregular before any option
+  std::vector<std::uint8_t> free_;                    // per node of nodes_: free and interior (empty: not yet known)
   std::vector<std::int32_t> quads_;                   // the quads at nodes_ (sorted)
   std::vector<double> sj_;                            // per quad of quads_ in an option (-inf: after the placement)
   Judged region_before_;                              // the region before any option
