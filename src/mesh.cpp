@@ -51,12 +51,13 @@ void check_options(const MeshOptions& o) {
 // first uses, a prefix sum and the ids; the same numbering for every count.
 QuadMesh to_quad_mesh(const detail::WorkMesh& work, const detail::PreparedDomain& prep, const Domain& domain,
                       int threads) {
-  std::vector<std::int32_t> remap(work.size(), -1);
+  std::vector<std::int32_t> remap;
   QuadMesh out;
   const std::size_t nq = work.quads.size();
   constexpr std::size_t kQuadsPerThread = 50000;  // below this a thread costs more than it saves
   const std::size_t chunks = detail::chunk_count(nq, threads, kQuadsPerThread);
   if (chunks <= 1 || 4 * nq >= static_cast<std::size_t>(INT32_MAX)) {
+    remap.assign(work.size(), -1);
     out.quads.reserve(nq);
     for (const detail::Quad& q : work.quads) {
       std::array<std::int32_t, 4> r{};
@@ -70,8 +71,9 @@ QuadMesh to_quad_mesh(const detail::WorkMesh& work, const detail::PreparedDomain
       out.quads.push_back(r);
     }
   } else {
+    // (The large arrays' fresh pages are faulted in on the threads, detail::resize_prefaulted.)
     std::vector<std::int32_t>& first = remap;  // first corner position using the node, INT32_MAX if none
-    std::fill(first.begin(), first.end(), INT32_MAX);
+    detail::resize_prefaulted(first, work.size(), threads, std::int32_t{INT32_MAX});
     detail::for_chunks(nq, chunks, [&](std::size_t b, std::size_t e, std::size_t) {
       for (std::size_t k = b; k < e; ++k)
         for (int i = 0; i < 4; ++i) {
@@ -90,10 +92,11 @@ QuadMesh to_quad_mesh(const detail::WorkMesh& work, const detail::PreparedDomain
       count[c + 1] = n;
     });
     for (std::size_t c = 0; c < chunks; ++c) count[c + 1] += count[c];
-    out.nodes.resize(count[chunks]);
-    out.quads.resize(nq);
+    detail::resize_prefaulted(out.nodes, count[chunks], threads);
+    detail::resize_prefaulted(out.quads, nq, threads);
     // Each node's id, written by the range holding its first use; read below only after all are written.
-    std::vector<std::int32_t> id(work.size(), -1);
+    std::vector<std::int32_t> id;
+    detail::resize_prefaulted(id, work.size(), threads, std::int32_t{-1});
     detail::for_chunks(nq, chunks, [&](std::size_t b, std::size_t e, std::size_t c) {
       auto next = static_cast<std::int32_t>(count[c]);
       for (std::size_t k = b; k < e; ++k)
@@ -130,9 +133,9 @@ QuadMesh to_quad_mesh(const detail::WorkMesh& work, const detail::PreparedDomain
 // (check/float_judge.hpp). Undone if the exact check would then fail (it
 // should not: every move keeps the quads around the node strictly convex).
 // Listed in the stages only where a test failed before it.
-void add_float_judge_stage(QuadMesh& out, const Domain& domain) {
+void add_float_judge_stage(QuadMesh& out, const Domain& domain, int threads) {
   const auto t = Clock::now();
-  detail::FloatJudgeCounts judged = detail::float_judge_repair(out);
+  detail::FloatJudgeCounts judged = detail::float_judge_repair(out, threads);
   if (judged.bad_quads_before == 0 && judged.near_before == 0) return;  // listed only where it had work
   if (!judged.moved.empty() && !check_mesh(out, domain).ok()) {
     for (const auto& [v, p] : judged.moved) out.nodes[static_cast<std::size_t>(v)] = p;
@@ -200,7 +203,7 @@ QuadMesh mesh_scaled(const Domain& domain, const MeshOptions& options) {
   QuadMesh out = to_quad_mesh(work, prep, domain, options.threads);
   out.stages = std::move(stages);
   out.times.mesh = mesh_s;
-  add_float_judge_stage(out, domain);
+  add_float_judge_stage(out, domain, options.threads);
   out.times.smooth = smooth_s + seconds_since(t3);
   const CheckReport report = check_mesh(out, domain);
   if (!report.ok()) {

@@ -13,6 +13,7 @@
 
 #include "geometry/convex_quad.hpp"
 #include "quadsplit/quality.hpp"
+#include "smooth/parallel_ranges.hpp"
 
 namespace quadsplit::detail {
 namespace {
@@ -511,13 +512,27 @@ class Repair {
 
 /// One pass over the quads: those failing the float tests, and those not
 /// clear by sqrt(clear_sq) (the only ones that can hold a hanging or duplicate verdict).
-void scan(const QuadMesh& m, double clear_sq, std::vector<std::size_t>& bad, std::vector<std::size_t>& unclear) {
+// The failing and the unclear quads, ascending. A large mesh is scanned in
+// `threads` ranges (0 = every core), whose lists in range order are the
+// serial lists.
+void scan(const QuadMesh& m, double clear_sq, std::vector<std::size_t>& bad, std::vector<std::size_t>& unclear,
+          int threads) {
+  constexpr std::size_t kQuadsPerThread = 50000;  // below this a thread costs more than it saves
+  const std::size_t nq = m.quads.size();
+  const std::size_t chunks = chunk_count(nq, threads, kQuadsPerThread);
+  std::vector<std::vector<std::size_t>> bad_of(chunks), unclear_of(chunks);
+  for_chunks(nq, chunks, [&](std::size_t b, std::size_t e, std::size_t c) {
+    for (std::size_t q = b; q < e; ++q) {
+      const auto p = corners(m, q);
+      if (!float_quad_ok(p)) bad_of[c].push_back(q);
+      if (!quad_clear(p, clear_sq)) unclear_of[c].push_back(q);
+    }
+  });
   bad.clear();
   unclear.clear();
-  for (std::size_t q = 0; q < m.quads.size(); ++q) {
-    const auto p = corners(m, q);
-    if (!float_quad_ok(p)) bad.push_back(q);
-    if (!quad_clear(p, clear_sq)) unclear.push_back(q);
+  for (std::size_t c = 0; c < chunks; ++c) {
+    bad.insert(bad.end(), bad_of[c].begin(), bad_of[c].end());
+    unclear.insert(unclear.end(), unclear_of[c].begin(), unclear_of[c].end());
   }
 }
 
@@ -586,18 +601,18 @@ FloatJudgeCounts float_judge_count(const QuadMesh& m) {
   const double diag = checker_diagonal(m);
   const double clear = kClearMargin * kTolGeom * diag;
   std::vector<std::size_t> bad, suspect;
-  scan(m, clear * clear, bad, suspect);
+  scan(m, clear * clear, bad, suspect, 1);
   c.bad_quads_before = c.bad_quads_after = bad.size();
   c.near_before = c.near_after = suspect.empty() ? 0 : near_nodes(m, suspect, diag).size();
   return c;
 }
 
-FloatJudgeCounts float_judge_repair(QuadMesh& m) {
+FloatJudgeCounts float_judge_repair(QuadMesh& m, int threads) {
   FloatJudgeCounts c;
   const double diag = checker_diagonal(m);
   const double clear = kClearMargin * kTolGeom * diag;
   std::vector<std::size_t> bad, suspect;
-  scan(m, clear * clear, bad, suspect);
+  scan(m, clear * clear, bad, suspect, threads);
   c.bad_quads_before = bad.size();
   std::vector<std::int32_t> ends;
   std::vector<std::int32_t> near = suspect.empty() ? std::vector<std::int32_t>{} : near_nodes(m, suspect, diag, &ends);
@@ -646,7 +661,7 @@ FloatJudgeCounts float_judge_repair(QuadMesh& m) {
   }
   c.moved = std::move(repair.moved);
   c.min_sj = sj_floor;
-  scan(m, clear * clear, bad, suspect);
+  scan(m, clear * clear, bad, suspect, threads);
   c.bad_quads_after = bad.size();
   c.near_after = suspect.empty() ? 0 : near_nodes(m, suspect, diag).size();
   return c;

@@ -29,7 +29,9 @@ bool order_ring(HugePageArray<RingSlot>& slots, std::int32_t b, std::int32_t e) 
 NodeRings::NodeRings(const WorkMesh& work, int threads) {
   const std::size_t nv = work.size(), nq = work.quads.size();
   const std::size_t chunks = chunk_count(nq, threads, kQuadsPerThread);
-  start.assign(nv + 1, 0);
+  // The large per-node arrays' fresh pages are faulted in on the threads (resize_prefaulted).
+  const int fault_threads = chunks > 1 ? threads : 1;
+  resize_prefaulted(start, nv + 1, fault_threads, 0);
   if (chunks <= 1) {
     for (const Quad& q : work.quads)
       for (NodeId v : q) ++start[v + 1];
@@ -76,7 +78,7 @@ NodeRings::NodeRings(const WorkMesh& work, int threads) {
       }
     });
   }
-  movable.assign(nv, 0);
+  resize_prefaulted(movable, nv, fault_threads, std::uint8_t{0});
   // Each chunk lists its inner and its seam nodes, ascending; the lists in
   // chunk order are the ascending lists of all nodes.
   std::vector<std::vector<NodeId>> inner_of(chunks), seam_of(chunks);
@@ -106,7 +108,7 @@ NodeRings::NodeRings(const WorkMesh& work, int threads) {
   for (std::int32_t m : ring_max) max_ring = std::max(max_ring, m);
   std::size_t inner_count = 0;
   for (const std::vector<NodeId>& l : inner_of) inner_count += l.size();
-  inner_nodes.resize(inner_count);
+  resize_prefaulted(inner_nodes, inner_count, fault_threads);
   {
     auto out = inner_nodes.begin();
     for (std::vector<NodeId>& l : inner_of) {
@@ -120,7 +122,7 @@ NodeRings::NodeRings(const WorkMesh& work, int threads) {
     inner_start[b] = static_cast<std::int32_t>(
         std::lower_bound(inner_nodes.begin(), inner_nodes.end(), static_cast<std::int64_t>(b) * kBlockNodes) -
         inner_nodes.begin());
-  colour.assign(nv, -1);
+  resize_prefaulted(colour, nv, fault_threads, -1);
   std::vector<std::int32_t> count;
   // Greedy colouring of the seam nodes in node order.
   for (const std::vector<NodeId>& l : seam_of) {
