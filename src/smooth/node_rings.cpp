@@ -47,10 +47,12 @@ NodeRings::NodeRings(const WorkMesh& work, int threads) {
     // A counting sort in parallel: chunk t counts the corners of its range
     // of quads per node; node v's slots are then those of chunk 0's quads
     // (in quad order), then chunk 1's, ...: the rows the serial fill writes.
-    std::vector<std::vector<std::int32_t>> at(chunks);
+    // (Pooled scratch: huge_page_array.hpp.)
+    std::vector<HugePageArray<std::int32_t>> at(chunks);
     for_chunks(nq, chunks, [&](std::size_t qb, std::size_t qe, std::size_t t) {
-      std::vector<std::int32_t>& c = at[t];
-      c.assign(nv, 0);
+      HugePageArray<std::int32_t>& c = at[t];
+      c = HugePageArray<std::int32_t>(nv);
+      for (std::size_t v = 0; v < nv; ++v) c[v] = 0;
       for (std::size_t k = qb; k < qe; ++k)
         for (NodeId v : work.quads[k]) ++c[v];
     });
@@ -59,7 +61,7 @@ NodeRings::NodeRings(const WorkMesh& work, int threads) {
     for_chunks(nv, chunks, [&](std::size_t vb, std::size_t ve, std::size_t) {
       for (std::size_t v = vb; v < ve; ++v) {
         std::int32_t sum = 0;
-        for (std::vector<std::int32_t>& c : at) {
+        for (HugePageArray<std::int32_t>& c : at) {
           const std::int32_t n = c[v];
           c[v] = sum;
           sum += n;
@@ -70,7 +72,7 @@ NodeRings::NodeRings(const WorkMesh& work, int threads) {
     for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
     slots = HugePageArray<RingSlot>(static_cast<std::size_t>(start[nv]));
     for_chunks(nq, chunks, [&](std::size_t qb, std::size_t qe, std::size_t t) {
-      std::vector<std::int32_t>& c = at[t];
+      HugePageArray<std::int32_t>& c = at[t];
       for (std::size_t k = qb; k < qe; ++k) {
         const Quad& q = work.quads[k];
         for (int i = 0; i < 4; ++i)
