@@ -27,6 +27,19 @@ void hint_huge_pages(const void* data, std::size_t bytes) {
 #endif
 }
 
+void populate_pages(void* data, std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
+  constexpr std::uintptr_t kPage = 4096;
+  const auto begin = reinterpret_cast<std::uintptr_t>(data);
+  const std::uintptr_t first = (begin + kPage - 1) & ~(kPage - 1);
+  const std::uintptr_t last = (begin + bytes) & ~(kPage - 1);
+  if (data && last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_POPULATE_WRITE);  // a hint
+#else
+  (void)data;
+  (void)bytes;
+#endif
+}
+
 void prefault_pages(void* data, std::size_t bytes, int threads) {
 #if defined(__linux__) && defined(MADV_POPULATE_WRITE)
   constexpr std::uintptr_t kPage = 4096, kHuge = std::uintptr_t{2} << 20;

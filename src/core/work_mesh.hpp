@@ -29,6 +29,9 @@ void hint_huge_pages(const std::vector<T>& v) {
 /// one on that thread. A hint only: nothing changes if it is refused.
 void prefault_pages(void* data, std::size_t bytes, int threads);
 
+/// The same on the calling thread alone.
+void populate_pages(void* data, std::size_t bytes);
+
 /// v.resize(n, value), the new elements' fresh pages first faulted in on
 /// `threads` threads (prefault_pages) when they are many.
 template <class T>
