@@ -41,6 +41,12 @@ struct Pool {
   std::mutex mutex;
   std::vector<Block> blocks;
   std::size_t bytes = 0;
+  Pool() = default;
+  Pool(const Pool&) = delete;
+  Pool& operator=(const Pool&) = delete;
+  ~Pool() {  // at exit: the blocks still kept are freed, not leaked
+    for (const Block& b : blocks) std::free(b.p);
+  }
 };
 inline Pool& pool() {
   static Pool p;
