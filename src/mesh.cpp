@@ -19,7 +19,6 @@
 #include "quadsplit/check.hpp"
 #include "quadsplit/errors.hpp"
 #include "quadsplit/quality.hpp"
-#include "smooth/huge_page_array.hpp"
 #include "smooth/quality_stages.hpp"
 #include "smooth/parallel_ranges.hpp"
 #include "split/recursive_split.hpp"
@@ -52,24 +51,12 @@ void check_options(const MeshOptions& o) {
 // first uses, a prefix sum and the ids; the same numbering for every count.
 QuadMesh to_quad_mesh(const detail::WorkMesh& work, const detail::PreparedDomain& prep, const Domain& domain,
                       int threads) {
+  std::vector<std::int32_t> remap(work.size(), -1);
   QuadMesh out;
-  // The input edges in the new numbering `remap` (-1: a node no quad uses).
-  auto map_edges = [&](const auto& remap) {
-    for (const auto& [in, dst] : {std::pair{&prep.boundary_edges, &out.boundary_edges},
-                                  std::pair{&prep.leader_edges, &out.leader_edges}}) {
-      dst->reserve(in->size());
-      for (const TaggedEdge& e : *in) {
-        if (remap[e.a] < 0 || remap[e.b] < 0) throw MeshingError("an input edge is not in the mesh", "");
-        dst->push_back({remap[e.a], remap[e.b], e.tag});
-      }
-    }
-  };
-  out.tag_names = domain.tag_names;
   const std::size_t nq = work.quads.size();
   constexpr std::size_t kQuadsPerThread = 50000;  // below this a thread costs more than it saves
   const std::size_t chunks = detail::chunk_count(nq, threads, kQuadsPerThread);
   if (chunks <= 1 || 4 * nq >= static_cast<std::size_t>(INT32_MAX)) {
-    std::vector<std::int32_t> remap(work.size(), -1);
     out.quads.reserve(nq);
     for (const detail::Quad& q : work.quads) {
       std::array<std::int32_t, 4> r{};
@@ -82,22 +69,9 @@ QuadMesh to_quad_mesh(const detail::WorkMesh& work, const detail::PreparedDomain
       }
       out.quads.push_back(r);
     }
-    map_edges(remap);
-    return out;
-  }
-  // Per-node scratch from the pool (smooth/huge_page_array.hpp), set on the
-  // threads; the output's arrays' fresh pages faulted in on the threads
-  // (detail::resize_prefaulted).
-  const std::size_t nv = work.size();
-  auto per_node = [&](std::int32_t value) {
-    detail::HugePageArray<std::int32_t> a(nv);
-    detail::for_chunks(nv, chunks, [&](std::size_t b, std::size_t e, std::size_t) {
-      for (std::size_t v = b; v < e; ++v) a[v] = value;
-    });
-    return a;
-  };
-  {
-    detail::HugePageArray<std::int32_t> first = per_node(INT32_MAX);  // first corner position using the node
+  } else {
+    std::vector<std::int32_t>& first = remap;  // first corner position using the node, INT32_MAX if none
+    std::fill(first.begin(), first.end(), INT32_MAX);
     detail::for_chunks(nq, chunks, [&](std::size_t b, std::size_t e, std::size_t) {
       for (std::size_t k = b; k < e; ++k)
         for (int i = 0; i < 4; ++i) {
@@ -116,10 +90,10 @@ QuadMesh to_quad_mesh(const detail::WorkMesh& work, const detail::PreparedDomain
       count[c + 1] = n;
     });
     for (std::size_t c = 0; c < chunks; ++c) count[c + 1] += count[c];
-    detail::resize_prefaulted(out.nodes, count[chunks], threads);
-    detail::resize_prefaulted(out.quads, nq, threads);
+    out.nodes.resize(count[chunks]);
+    out.quads.resize(nq);
     // Each node's id, written by the range holding its first use; read below only after all are written.
-    detail::HugePageArray<std::int32_t> id = per_node(-1);
+    std::vector<std::int32_t> id(work.size(), -1);
     detail::for_chunks(nq, chunks, [&](std::size_t b, std::size_t e, std::size_t c) {
       auto next = static_cast<std::int32_t>(count[c]);
       for (std::size_t k = b; k < e; ++k)
@@ -134,8 +108,18 @@ QuadMesh to_quad_mesh(const detail::WorkMesh& work, const detail::PreparedDomain
       for (std::size_t k = b; k < e; ++k)
         for (int i = 0; i < 4; ++i) out.quads[k][i] = id[work.quads[k][i]];
     });
-    map_edges(id);
+    remap = std::move(id);
   }
+  auto map_edges = [&](const std::vector<TaggedEdge>& in, std::vector<TaggedEdge>& dst) {
+    dst.reserve(in.size());
+    for (const TaggedEdge& e : in) {
+      if (remap[e.a] < 0 || remap[e.b] < 0) throw MeshingError("an input edge is not in the mesh", "");
+      dst.push_back({remap[e.a], remap[e.b], e.tag});
+    }
+  };
+  map_edges(prep.boundary_edges, out.boundary_edges);
+  map_edges(prep.leader_edges, out.leader_edges);
+  out.tag_names = domain.tag_names;
   return out;
 }
 
@@ -146,9 +130,9 @@ QuadMesh to_quad_mesh(const detail::WorkMesh& work, const detail::PreparedDomain
 // (check/float_judge.hpp). Undone if the exact check would then fail (it
 // should not: every move keeps the quads around the node strictly convex).
 // Listed in the stages only where a test failed before it.
-void add_float_judge_stage(QuadMesh& out, const Domain& domain, int threads) {
+void add_float_judge_stage(QuadMesh& out, const Domain& domain) {
   const auto t = Clock::now();
-  detail::FloatJudgeCounts judged = detail::float_judge_repair(out, threads);
+  detail::FloatJudgeCounts judged = detail::float_judge_repair(out);
   if (judged.bad_quads_before == 0 && judged.near_before == 0) return;  // listed only where it had work
   if (!judged.moved.empty() && !check_mesh(out, domain).ok()) {
     for (const auto& [v, p] : judged.moved) out.nodes[static_cast<std::size_t>(v)] = p;
@@ -212,15 +196,11 @@ QuadMesh mesh_scaled(const Domain& domain, const MeshOptions& options) {
     mesh_s += share * extra;
     smooth_s += (1.0 - share) * extra;
   }
-  // The stages' scratch blocks go back before the output's arrays come (the
-  // run's peak memory), the renumbering's after it.
-  detail::huge_page_pool::release();
   const auto t3 = Clock::now();
   QuadMesh out = to_quad_mesh(work, prep, domain, options.threads);
-  detail::huge_page_pool::release();
   out.stages = std::move(stages);
   out.times.mesh = mesh_s;
-  add_float_judge_stage(out, domain, options.threads);
+  add_float_judge_stage(out, domain);
   out.times.smooth = smooth_s + seconds_since(t3);
   const CheckReport report = check_mesh(out, domain);
   if (!report.ok()) {

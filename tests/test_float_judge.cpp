@@ -160,39 +160,4 @@ TEST(FloatJudge, CleanMeshIsUntouched) {
   for (std::size_t k = 0; k < was.size(); ++k) EXPECT_TRUE(m.nodes[k].x == was[k].x && m.nodes[k].y == was[k].y);
 }
 
-TEST(FloatJudge, TheRepairIsTheSameForEveryThreadCount) {
-  // 30,000 separate 2 x 2 patches (120,000 quads: scanned in ranges), every
-  // 100th near 10^6 where the float area may fail.
-  std::uint64_t s = 3;
-  QuadMesh big;
-  for (int k = 0; k < 30000; ++k) {
-    const bool far = k % 100 == 0;
-    const double jx = static_cast<double>(splitmix(s) % 1000) * 1e-6, jy = static_cast<double>(splitmix(s) % 1000) * 1e-6;
-    const QuadMesh p = far ? patch(1e6 + 0.125 + k, 1e6 - 0.375, 0.01, jx, jy) : patch(k, 0.0, 0.25, 0.01, -0.02);
-    const auto offset = static_cast<std::int32_t>(big.nodes.size());
-    big.nodes.insert(big.nodes.end(), p.nodes.begin(), p.nodes.end());
-    for (auto q : p.quads) {
-      for (auto& v : q) v += offset;
-      big.quads.push_back(q);
-    }
-    for (auto e : p.boundary_edges) big.boundary_edges.push_back({e.a + offset, e.b + offset, e.tag});
-  }
-  ASSERT_GT(float_judge_count(big).bad_quads_before, 0u);
-  QuadMesh first = big;
-  const auto one = float_judge_repair(first, 1);
-  EXPECT_GT(one.moves, 0u);
-  for (int threads : {2, 3, 0}) {
-    QuadMesh m = big;
-    const auto r = float_judge_repair(m, threads);
-    EXPECT_EQ(r.bad_quads_before, one.bad_quads_before) << threads;
-    EXPECT_EQ(r.bad_quads_after, one.bad_quads_after) << threads;
-    EXPECT_EQ(r.near_before, one.near_before) << threads;
-    EXPECT_EQ(r.moves, one.moves) << threads;
-    bool same = m.nodes.size() == first.nodes.size();
-    for (std::size_t i = 0; same && i < m.nodes.size(); ++i)
-      same = m.nodes[i].x == first.nodes[i].x && m.nodes[i].y == first.nodes[i].y;
-    EXPECT_TRUE(same) << threads;
-  }
-}
-
 }  // namespace

@@ -16,7 +16,6 @@
 #include "cleanup/irregular_count.hpp"
 #include "core/work_mesh.hpp"
 #include "quadsplit/quadsplit.hpp"
-#include "smooth/huge_page_array.hpp"
 #include "smooth/node_rings.hpp"
 #include "smooth/parallel_ranges.hpp"
 #include "smooth/quality_optimization.hpp"
@@ -234,49 +233,6 @@ TEST(ParallelSmoothing, TheMesherGivesTheSameMeshForEveryThreadCount) {
     ASSERT_EQ(m.quads, first.quads) << threads;
     ASSERT_EQ(m.nodes.size(), first.nodes.size()) << threads;
     EXPECT_EQ(std::memcmp(m.nodes.data(), first.nodes.data(), m.nodes.size() * sizeof(Point)), 0) << threads;
-  }
-}
-
-TEST(HugePageArrayPool, AFreedBlockServesTheNextArrayThatFitsUntilReleased) {
-  huge_page_pool::release();
-  const void* block = nullptr;
-  {
-    HugePageArray<std::int32_t> a(std::size_t{1} << 20);  // 4 MB: two huge pages
-    a[0] = 1;
-    block = &a[0];
-  }
-  EXPECT_EQ(huge_page_pool::pool().bytes, std::size_t{4} << 20);
-  {
-    const HugePageArray<double> tiny(8);  // below a huge page: never pooled
-    EXPECT_NE(static_cast<const void*>(&tiny[0]), block);
-    HugePageArray<std::int32_t> b(std::size_t{3} << 18);  // 3 MB fits in the 4 MB block
-    EXPECT_EQ(static_cast<const void*>(&b[0]), block);
-    EXPECT_EQ(huge_page_pool::pool().bytes, 0u);
-    HugePageArray<std::int32_t> c(std::size_t{3} << 18);  // the block is taken: a new one
-    EXPECT_NE(static_cast<const void*>(&c[0]), block);
-  }
-  EXPECT_EQ(huge_page_pool::pool().bytes, std::size_t{8} << 20);
-  huge_page_pool::release();
-  EXPECT_EQ(huge_page_pool::pool().bytes, 0u);
-  EXPECT_TRUE(huge_page_pool::pool().blocks.empty());
-}
-
-TEST(Prefault, KeepsTheContentsAndResizesAsResizeDoes) {
-  for (int threads : {1, 2, 3}) {
-    std::vector<std::int32_t> v(std::size_t{3} << 20);  // 12 MB
-    for (std::size_t i = 0; i < v.size(); ++i) v[i] = static_cast<std::int32_t>(i * 7);
-    prefault_pages(v.data(), v.size() * sizeof(std::int32_t), threads);
-    bool same = true;
-    for (std::size_t i = 0; i < v.size(); ++i) same = same && v[i] == static_cast<std::int32_t>(i * 7);
-    EXPECT_TRUE(same) << threads;
-    resize_prefaulted(v, std::size_t{5} << 20, threads, std::int32_t{-3});
-    ASSERT_EQ(v.size(), std::size_t{5} << 20);
-    for (std::size_t i = 0; i < v.size(); ++i)
-      same = same && v[i] == (i < (std::size_t{3} << 20) ? static_cast<std::int32_t>(i * 7) : -3);
-    EXPECT_TRUE(same) << threads;
-    resize_prefaulted(v, 10, threads, std::int32_t{5});
-    EXPECT_EQ(v.size(), 10u);
-    EXPECT_EQ(v[9], 63);
   }
 }
 

@@ -13,7 +13,6 @@
 
 #include "geometry/convex_quad.hpp"
 #include "quadsplit/quality.hpp"
-#include "smooth/parallel_ranges.hpp"
 
 namespace quadsplit::detail {
 namespace {
@@ -512,27 +511,13 @@ class Repair {
 
 /// One pass over the quads: those failing the float tests, and those not
 /// clear by sqrt(clear_sq) (the only ones that can hold a hanging or duplicate verdict).
-// The failing and the unclear quads, ascending. A large mesh is scanned in
-// `threads` ranges (0 = every core), whose lists in range order are the
-// serial lists.
-void scan(const QuadMesh& m, double clear_sq, std::vector<std::size_t>& bad, std::vector<std::size_t>& unclear,
-          int threads) {
-  constexpr std::size_t kQuadsPerThread = 50000;  // below this a thread costs more than it saves
-  const std::size_t nq = m.quads.size();
-  const std::size_t chunks = chunk_count(nq, threads, kQuadsPerThread);
-  std::vector<std::vector<std::size_t>> bad_of(chunks), unclear_of(chunks);
-  for_chunks(nq, chunks, [&](std::size_t b, std::size_t e, std::size_t c) {
-    for (std::size_t q = b; q < e; ++q) {
-      const auto p = corners(m, q);
-      if (!float_quad_ok(p)) bad_of[c].push_back(q);
-      if (!quad_clear(p, clear_sq)) unclear_of[c].push_back(q);
-    }
-  });
+void scan(const QuadMesh& m, double clear_sq, std::vector<std::size_t>& bad, std::vector<std::size_t>& unclear) {
   bad.clear();
   unclear.clear();
-  for (std::size_t c = 0; c < chunks; ++c) {
-    bad.insert(bad.end(), bad_of[c].begin(), bad_of[c].end());
-    unclear.insert(unclear.end(), unclear_of[c].begin(), unclear_of[c].end());
+  for (std::size_t q = 0; q < m.quads.size(); ++q) {
+    const auto p = corners(m, q);
+    if (!float_quad_ok(p)) bad.push_back(q);
+    if (!quad_clear(p, clear_sq)) unclear.push_back(q);
   }
 }
 
@@ -601,18 +586,18 @@ FloatJudgeCounts float_judge_count(const QuadMesh& m) {
   const double diag = checker_diagonal(m);
   const double clear = kClearMargin * kTolGeom * diag;
   std::vector<std::size_t> bad, suspect;
-  scan(m, clear * clear, bad, suspect, 1);
+  scan(m, clear * clear, bad, suspect);
   c.bad_quads_before = c.bad_quads_after = bad.size();
   c.near_before = c.near_after = suspect.empty() ? 0 : near_nodes(m, suspect, diag).size();
   return c;
 }
 
-FloatJudgeCounts float_judge_repair(QuadMesh& m, int threads) {
+FloatJudgeCounts float_judge_repair(QuadMesh& m) {
   FloatJudgeCounts c;
   const double diag = checker_diagonal(m);
   const double clear = kClearMargin * kTolGeom * diag;
   std::vector<std::size_t> bad, suspect;
-  scan(m, clear * clear, bad, suspect, threads);
+  scan(m, clear * clear, bad, suspect);
   c.bad_quads_before = bad.size();
   std::vector<std::int32_t> ends;
   std::vector<std::int32_t> near = suspect.empty() ? std::vector<std::int32_t>{} : near_nodes(m, suspect, diag, &ends);
@@ -661,7 +646,7 @@ FloatJudgeCounts float_judge_repair(QuadMesh& m, int threads) {
   }
   c.moved = std::move(repair.moved);
   c.min_sj = sj_floor;
-  scan(m, clear * clear, bad, suspect, threads);
+  scan(m, clear * clear, bad, suspect);
   c.bad_quads_after = bad.size();
   c.near_after = suspect.empty() ? 0 : near_nodes(m, suspect, diag).size();
   return c;

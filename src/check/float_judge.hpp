@@ -59,9 +59,7 @@ FloatJudgeCounts float_judge_count(const QuadMesh& mesh);
 /// Repairs the mesh where free nodes allow; deterministic (sequential, in quad
 /// and node order). Touches nothing when every test passes, which costs one
 /// pass over the quads. Every accepted move keeps all quads around the node
-/// strictly convex (exact) and passing the float tests. The pass over the
-/// quads of a large mesh runs on `threads` threads (0 = every core); the
-/// result is the same for every count.
-FloatJudgeCounts float_judge_repair(QuadMesh& mesh, int threads = 1);
+/// strictly convex (exact) and passing the float tests.
+FloatJudgeCounts float_judge_repair(QuadMesh& mesh);
 
 }  // namespace quadsplit::detail

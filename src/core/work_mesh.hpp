@@ -22,30 +22,6 @@ void hint_huge_pages(const std::vector<T>& v) {
   hint_huge_pages(v.data(), v.capacity() * sizeof(T));
 }
 
-/// Has the kernel fault in (and zero) the not yet used pages of [data, data
-/// + bytes) on up to `threads` threads at once (0 = every core; Linux
-/// MADV_POPULATE_WRITE, contents unchanged): a large array filled on one
-/// thread then finds its pages present instead of faulting them in one by
-/// one on that thread. A hint only: nothing changes if it is refused.
-void prefault_pages(void* data, std::size_t bytes, int threads);
-
-/// The same on the calling thread alone.
-void populate_pages(void* data, std::size_t bytes);
-
-/// v.resize(n, value), the new elements' fresh pages first faulted in on
-/// `threads` threads (prefault_pages) when they are many.
-template <class T>
-void resize_prefaulted(std::vector<T>& v, std::size_t n, int threads, const T& value = T{}) {
-  if (n > v.size()) {
-    if (v.capacity() < n) {
-      v.reserve(n);
-      hint_huge_pages(v);
-    }
-    prefault_pages(v.data() + v.size(), (n - v.size()) * sizeof(T), threads);
-  }
-  v.resize(n, value);
-}
-
 using NodeId = std::int32_t;
 using Quad = std::array<NodeId, 4>;
 

@@ -29,9 +29,7 @@ bool order_ring(HugePageArray<RingSlot>& slots, std::int32_t b, std::int32_t e) 
 NodeRings::NodeRings(const WorkMesh& work, int threads) {
   const std::size_t nv = work.size(), nq = work.quads.size();
   const std::size_t chunks = chunk_count(nq, threads, kQuadsPerThread);
-  // The large per-node arrays' fresh pages are faulted in on the threads (resize_prefaulted).
-  const int fault_threads = chunks > 1 ? threads : 1;
-  resize_prefaulted(start, nv + 1, fault_threads, 0);
+  start.assign(nv + 1, 0);
   if (chunks <= 1) {
     for (const Quad& q : work.quads)
       for (NodeId v : q) ++start[v + 1];
@@ -47,12 +45,10 @@ NodeRings::NodeRings(const WorkMesh& work, int threads) {
     // A counting sort in parallel: chunk t counts the corners of its range
     // of quads per node; node v's slots are then those of chunk 0's quads
     // (in quad order), then chunk 1's, ...: the rows the serial fill writes.
-    // (Pooled scratch: huge_page_array.hpp.)
-    std::vector<HugePageArray<std::int32_t>> at(chunks);
+    std::vector<std::vector<std::int32_t>> at(chunks);
     for_chunks(nq, chunks, [&](std::size_t qb, std::size_t qe, std::size_t t) {
-      HugePageArray<std::int32_t>& c = at[t];
-      c = HugePageArray<std::int32_t>(nv);
-      for (std::size_t v = 0; v < nv; ++v) c[v] = 0;
+      std::vector<std::int32_t>& c = at[t];
+      c.assign(nv, 0);
       for (std::size_t k = qb; k < qe; ++k)
         for (NodeId v : work.quads[k]) ++c[v];
     });
@@ -61,7 +57,7 @@ NodeRings::NodeRings(const WorkMesh& work, int threads) {
     for_chunks(nv, chunks, [&](std::size_t vb, std::size_t ve, std::size_t) {
       for (std::size_t v = vb; v < ve; ++v) {
         std::int32_t sum = 0;
-        for (HugePageArray<std::int32_t>& c : at) {
+        for (std::vector<std::int32_t>& c : at) {
           const std::int32_t n = c[v];
           c[v] = sum;
           sum += n;
@@ -72,7 +68,7 @@ NodeRings::NodeRings(const WorkMesh& work, int threads) {
     for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
     slots = HugePageArray<RingSlot>(static_cast<std::size_t>(start[nv]));
     for_chunks(nq, chunks, [&](std::size_t qb, std::size_t qe, std::size_t t) {
-      HugePageArray<std::int32_t>& c = at[t];
+      std::vector<std::int32_t>& c = at[t];
       for (std::size_t k = qb; k < qe; ++k) {
         const Quad& q = work.quads[k];
         for (int i = 0; i < 4; ++i)
@@ -80,7 +76,7 @@ NodeRings::NodeRings(const WorkMesh& work, int threads) {
       }
     });
   }
-  resize_prefaulted(movable, nv, fault_threads, std::uint8_t{0});
+  movable.assign(nv, 0);
   // Each chunk lists its inner and its seam nodes, ascending; the lists in
   // chunk order are the ascending lists of all nodes.
   std::vector<std::vector<NodeId>> inner_of(chunks), seam_of(chunks);
@@ -110,7 +106,7 @@ NodeRings::NodeRings(const WorkMesh& work, int threads) {
   for (std::int32_t m : ring_max) max_ring = std::max(max_ring, m);
   std::size_t inner_count = 0;
   for (const std::vector<NodeId>& l : inner_of) inner_count += l.size();
-  resize_prefaulted(inner_nodes, inner_count, fault_threads);
+  inner_nodes.resize(inner_count);
   {
     auto out = inner_nodes.begin();
     for (std::vector<NodeId>& l : inner_of) {
@@ -124,7 +120,7 @@ NodeRings::NodeRings(const WorkMesh& work, int threads) {
     inner_start[b] = static_cast<std::int32_t>(
         std::lower_bound(inner_nodes.begin(), inner_nodes.end(), static_cast<std::int64_t>(b) * kBlockNodes) -
         inner_nodes.begin());
-  resize_prefaulted(colour, nv, fault_threads, -1);
+  colour.assign(nv, -1);
   std::vector<std::int32_t> count;
   // Greedy colouring of the seam nodes in node order.
   for (const std::vector<NodeId>& l : seam_of) {

@@ -1,7 +1,6 @@
 #include "smooth/quality_stages.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <optional>
 #include <thread>
@@ -10,7 +9,6 @@
 #include "cleanup/boundary_fan.hpp"
 #include "cleanup/topological_cleanup.hpp"
 #include "quadsplit/quality.hpp"
-#include "smooth/huge_page_array.hpp"
 #include "smooth/node_rings.hpp"
 #include "smooth/quality_optimization.hpp"
 #include "smooth/smoothing_sweeps.hpp"
@@ -45,39 +43,6 @@ class StageTimer {
   int threads_;
   Clock::time_point start_;
   StageReport report_;
-};
-
-// While the clean-up runs on the calling thread (mostly serial), another
-// thread faults in the pages of a block for the ring table (the next
-// stage's largest array, 64 MB at 10^6 quads) until the clean-up is done,
-// then hands it to the pool of huge_page_array.hpp, where NodeRings takes
-// it. Only with threads allowed; what it had no time for is faulted in as
-// before. Memory only: the mesh does not depend on it.
-class RingTableWarmer {
- public:
-  RingTableWarmer(const WorkMesh& work, int threads) {
-    constexpr std::size_t kMinQuads = 100000;  // below this the table's pages cost little
-    if (threads == 1 || work.quads.size() < kMinQuads || std::thread::hardware_concurrency() < 2) return;
-    // The corners now and a margin: the clean-up removes quads more often than it adds them.
-    const std::size_t count = 4 * work.quads.size() + work.quads.size() / 8;
-    worker_ = std::thread([this, count] {
-      HugePageArray<RingSlot> table(count);
-      constexpr std::size_t kStep = std::size_t{2} << 20;
-      auto* bytes = reinterpret_cast<unsigned char*>(&table[0]);
-      const std::size_t total = count * sizeof(RingSlot);
-      for (std::size_t at = 0; at < total && !stop_.load(std::memory_order_relaxed); at += kStep)
-        populate_pages(bytes + at, std::min(kStep, total - at));
-    });
-  }
-  ~RingTableWarmer() { stop(); }
-  void stop() {
-    stop_.store(true, std::memory_order_relaxed);
-    if (worker_.joinable()) worker_.join();
-  }
-
- private:
-  std::atomic<bool> stop_{false};
-  std::thread worker_;
 };
 
 }  // namespace
@@ -116,9 +81,7 @@ std::vector<StageReport> improve_quality(WorkMesh& work, const MeshOptions& opti
   double current = min_scaled_jacobian(work, options.threads);
   if (options.cleanup) {
     StageTimer t(work, stages, "cleanup", current, options.threads);
-    RingTableWarmer warm(work, options.smooth_sweeps > 0 ? options.threads : 1);
     const CleanupStats s = topological_cleanup(work, 3, current, {}, options.threads);
-    warm.stop();
     current = t.finish(s.collapses + s.swaps + s.removals);
   }
   if (options.smooth_sweeps <= 0) return stages;

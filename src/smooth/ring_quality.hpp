@@ -46,8 +46,7 @@ inline double checked_quad_quality(const Point& p, const Point& a, const Point& 
 /// quad that is not valid. threads > 1 (0: every core) fills large caches
 /// in that many ranges (each value is computed alone: the same for any count).
 inline std::vector<double> quad_qualities(const WorkMesh& work, int threads = 1) {
-  std::vector<double> sj;
-  resize_prefaulted(sj, work.quads.size(), threads);  // its fresh pages faulted in on the threads
+  std::vector<double> sj(work.quads.size());
   parallel_ranges(work.quads.size(), threads, 50000, [&](std::size_t b, std::size_t e, std::size_t) {
     for (std::size_t k = b; k < e; ++k) {
       const Quad& q = work.quads[k];

@@ -7,7 +7,6 @@
 
 #include "geometry/convex_quad.hpp"
 #include "geometry/predicates.hpp"
-#include "smooth/huge_page_array.hpp"
 #include "smooth/parallel_ranges.hpp"
 
 namespace quadsplit::detail {
@@ -98,22 +97,11 @@ bool source_finer_inside(const WorkMesh& work, const Point& lo, const Point& hi,
 
 // The grid's points, wanted sizes and node ids, reused from patch to patch
 // on each thread; a large patch's arrays (a 10^6-quad square: 28 MB) are
-// given back when it is done, not kept to the process's peak memory. Not
-// zeroed: every entry read is written first, a large grid's rows by the
-// thread that fills them (so that thread, not the caller alone, has the
-// kernel zero their fresh pages).
+// given back when it is done, not kept to the process's peak memory.
 struct GridScratch {
-  HugePageArray<Point> grid;
-  HugePageArray<double> size;
-  HugePageArray<NodeId> id;
-  std::size_t capacity() const { return grid.size(); }
-  void ensure(std::size_t points) {
-    if (grid.size() >= points) return;
-    *this = GridScratch{};  // the old arrays go before the new ones come
-    grid = HugePageArray<Point>(points);
-    size = HugePageArray<double>(points);
-    id = HugePageArray<NodeId>(points);
-  }
+  std::vector<Point> grid;
+  std::vector<double> size;
+  std::vector<NodeId> id;
 };
 constexpr std::size_t kKeptGridPoints = std::size_t{1} << 16;
 
@@ -123,7 +111,7 @@ constexpr std::size_t kGridPointsPerThread = 100000;
 struct ReleaseIfLarge {
   GridScratch& s;
   ~ReleaseIfLarge() {
-    if (s.capacity() > kKeptGridPoints) s = GridScratch{};
+    if (s.grid.capacity() > kKeptGridPoints) s = GridScratch{};
   }
 };
 
@@ -190,26 +178,28 @@ bool fill_mapped_patch(const Walk& walk, WorkMesh& work, int threads) {
   const std::size_t W = static_cast<std::size_t>(I) + 1;
   static thread_local GridScratch scratch;
   const ReleaseIfLarge release{scratch};
-  const std::size_t points = W * (static_cast<std::size_t>(J) + 1);
-  scratch.ensure(points);
-  HugePageArray<Point>& grid = scratch.grid;
-  HugePageArray<double>& size = scratch.size;
+  std::vector<Point>& grid = scratch.grid;
+  std::vector<double>& size = scratch.size;
+  grid.resize(W * (static_cast<std::size_t>(J) + 1));
+  size.resize(grid.size());
   auto g = [&](int i, int j) -> Point& { return grid[static_cast<std::size_t>(j) * W + static_cast<std::size_t>(i)]; };
   auto h = [&](int i, int j) -> double& { return size[static_cast<std::size_t>(j) * W + static_cast<std::size_t>(i)]; };
-  // The bottom and top rows here, the left and right ends of the rows
-  // between by the threads that fill those rows.
   for (int i = 0; i <= I; ++i) {
     g(i, 0) = work.pts[bottom(i)];
     g(i, J) = work.pts[top(i)];
+  }
+  for (int j = 0; j <= J; ++j) {
+    g(0, j) = work.pts[left(j)];
+    g(I, j) = work.pts[right(j)];
   }
   const Point p00 = g(0, 0), p10 = g(I, 0), p11 = g(I, J), p01 = g(0, J);
   // Rows (and below, the quads and nodes of rows) are independent: ranges
   // of rows in parallel give the same grid for every thread count.
   const std::size_t rows = static_cast<std::size_t>(J);
-  const std::size_t chunks = chunk_count(points, threads, kGridPointsPerThread);
+  const std::size_t chunks = chunk_count(grid.size(), threads, kGridPointsPerThread);
   for_chunks(rows > 1 ? rows - 1 : 0, chunks, [&](std::size_t rb, std::size_t re, std::size_t) {
     for (int j = static_cast<int>(rb) + 1; j < static_cast<int>(re) + 1; ++j) {
-      const Point L = g(0, j) = work.pts[left(j)], R = g(I, j) = work.pts[right(j)];
+      const Point L = g(0, j), R = g(I, j);
       const double hl = work.spacing[left(j)], hr = work.spacing[right(j)];
       for (int i = 1; i < I; ++i) {
         // The grid line from bottom i to top i meets the one from left j to
@@ -244,11 +234,16 @@ bool fill_mapped_patch(const Walk& walk, WorkMesh& work, int threads) {
     if (!ok) return false;
 
   // Valid: commit. Interior nodes row by row, then the quads.
-  HugePageArray<NodeId>& id = scratch.id;
+  std::vector<NodeId>& id = scratch.id;
+  id.resize(grid.size());
   auto gid = [&](int i, int j) -> NodeId& { return id[static_cast<std::size_t>(j) * W + static_cast<std::size_t>(i)]; };
-  for (int i = 0; i <= I; ++i) {  // the rows between get their ends with their interior nodes
+  for (int i = 0; i <= I; ++i) {
     gid(i, 0) = bottom(i);
     gid(i, J) = top(i);
+  }
+  for (int j = 0; j <= J; ++j) {
+    gid(0, j) = left(j);
+    gid(I, j) = right(j);
   }
   const std::size_t interior = static_cast<std::size_t>(I - 1) * static_cast<std::size_t>(J - 1);
   const std::size_t nodes = work.size() + interior;
@@ -261,18 +256,15 @@ bool fill_mapped_patch(const Walk& walk, WorkMesh& work, int threads) {
   // Interior node (i, j) gets id first + (j - 1)(I - 1) + i - 1: row by row, as one add_node after another would.
   const std::size_t first = work.size();
   const std::size_t first_quad = work.quads.size();
-  const int fault_threads = chunks > 1 ? threads : 1;
-  resize_prefaulted(work.pts, nodes, fault_threads);
-  resize_prefaulted(work.spacing, nodes, fault_threads);
-  resize_prefaulted(work.fixed, nodes, fault_threads, std::uint8_t{0});
-  resize_prefaulted(work.ideal_valence, nodes, fault_threads, static_cast<std::int8_t>(4));
-  resize_prefaulted(work.valence, nodes, fault_threads, 4);
-  resize_prefaulted(work.quads, first_quad + static_cast<std::size_t>(I) * static_cast<std::size_t>(J), fault_threads);
+  work.pts.resize(nodes);
+  work.spacing.resize(nodes);
+  work.fixed.resize(nodes, std::uint8_t{0});
+  work.ideal_valence.resize(nodes, static_cast<std::int8_t>(4));
+  work.valence.resize(nodes, 4);
+  work.quads.resize(first_quad + static_cast<std::size_t>(I) * static_cast<std::size_t>(J));
   const std::size_t inner = static_cast<std::size_t>(I - 1);
   for_chunks(rows > 1 ? rows - 1 : 0, chunks, [&](std::size_t rb, std::size_t re, std::size_t) {
-    for (std::size_t r = rb; r < re; ++r) {
-      gid(0, static_cast<int>(r) + 1) = left(static_cast<int>(r) + 1);
-      gid(I, static_cast<int>(r) + 1) = right(static_cast<int>(r) + 1);
+    for (std::size_t r = rb; r < re; ++r)
       for (std::size_t c = 0; c < inner; ++c) {
         const int i = static_cast<int>(c) + 1, j = static_cast<int>(r) + 1;
         const std::size_t v = first + r * inner + c;
@@ -280,7 +272,6 @@ bool fill_mapped_patch(const Walk& walk, WorkMesh& work, int threads) {
         work.spacing[v] = h(i, j);
         gid(i, j) = static_cast<NodeId>(v);
       }
-    }
   });
   for_chunks(rows, chunks, [&](std::size_t rb, std::size_t re, std::size_t) {
     for (std::size_t r = rb; r < re; ++r) {
