@@ -20,12 +20,12 @@ namespace {
 
 const std::string kData = QUADSPLIT_TEST_DATA;
 
-// Meshes tests/data/regressions/NAME: a valid mesh of more than 100 quads.
-void expect_valid_mesh(const std::string& name) {
+// Meshes tests/data/regressions/NAME: a valid mesh of more than min_quads quads.
+void expect_valid_mesh(const std::string& name, std::size_t min_quads = 100) {
   const quadsplit::Domain domain = quadsplit::read_poly(kData + "/regressions/" + name);
   const quadsplit::QuadMesh mesh = quadsplit::mesh(domain);
   EXPECT_TRUE(quadsplit::check_mesh(mesh, domain).ok()) << name;
-  EXPECT_GT(mesh.quads.size(), 100u) << name;
+  EXPECT_GT(mesh.quads.size(), min_quads) << name;
 }
 
 // The triangle fallback tries ear clipping twice (with, then without the
@@ -54,9 +54,11 @@ TEST(Regression, HoleNearlyTouchingTwoSidesMeshes) {
 
 // touching_holes seed 187: a 10-node channel loop (holes 1e-9..1e-3 of the
 // box apart) for which every triangulation has a needle that rounding cannot
-// split; the fallback now tries quads from the loop's own nodes.
+// split; the fallback now tries quads from the loop's own nodes. Since the
+// per-loop clearance (session 9) it needs far fewer quads (318 -> 66, mean
+// scaled Jacobian 0.095 -> 0.259, qmcheck PASS both).
 TEST(Regression, TouchingHolesChannelByDirectQuads) {
-  expect_valid_mesh("touching_holes_187_direct_quads.poly");
+  expect_valid_mesh("touching_holes_187_direct_quads.poly", 50);
 }
 
 // touching_holes seed 148 (offset 1.2e13): no triangulation and no quads from
